@@ -1,0 +1,117 @@
+#pragma once
+// The study's configuration (config/paper.json): materials (Table 1 and the HM comparison set),
+// clump template, specimen recipe, load programmes, repeats and named profiles.
+//
+// Quantities are given either as SI numbers or as strings with a unit ("60 GPa", "7 mm", "3 kN",
+// "1 mm/min", "2822.2 kg/m3"); the loader converts to SI and rejects a unit of the wrong kind.
+// A profile is a JSON merge patch (RFC 7386) applied to the base before validation.
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ballast {
+
+// Thrown for every invalid configuration; what() names the file and the JSON path.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Material {
+  std::string name;
+  double young = 0;      // Pa
+  double poisson = 0;    // 1
+  double friction = 0;   // coefficient mu (not an angle)
+  double density = 0;    // kg/m3
+  // CDM parameters; absent for purely elastic materials (steel, the HM set).
+  std::optional<double> sigma_max;  // Pa
+  std::optional<double> beta;       // YADE's alphaFac = (1 - sin a)/sin a
+  double c1 = 0;                    // stress-dependent friction, 1
+  double c2 = 0;                    // 1/Pa
+  bool operator==(const Material&) const = default;
+};
+
+struct Sphere {
+  std::array<double, 3> centre{};  // m, in the template frame
+  double radius = 0;               // m
+  bool operator==(const Sphere&) const = default;
+};
+
+struct Box {
+  double length = 0, width = 0, height = 0;  // m (x, y, z)
+  double split_height = 0;                   // m, shear plane above the floor
+  bool operator==(const Box&) const = default;
+};
+
+struct SpecimenRecipe {
+  Box box;
+  double mass = 0;                   // kg of ballast
+  double target_porosity = 0;        // 1
+  double settling_friction = 0;      // mu during settling
+  double settling_damping = 0;       // non-viscous damping coefficient during settling
+  double precompaction_speed = 0;    // m/s
+  double precompaction_force = 0;    // N, upper force of a pre-compaction cycle
+  int precompaction_max_cycles = 0;
+  bool operator==(const SpecimenRecipe&) const = default;
+};
+
+struct CompressionProgramme {
+  std::vector<double> levels;        // N
+  int cycles = 0;
+  double hold = 0;                   // s, a level's hold
+  double long_hold = 0;              // s, the first cycle's levels and the top level
+  double unload_level = 0;           // N, the force between cycles
+  bool operator==(const CompressionProgramme&) const = default;
+};
+
+struct ShearProgramme {
+  std::vector<double> normal_loads;  // N
+  double path = 0;                   // m
+  double speed = 0;                  // m/s
+  bool operator==(const ShearProgramme&) const = default;
+};
+
+struct Simulation {
+  double time_step_safety = 0;       // fraction of the Rayleigh step
+  double loading_rate_scale = 0;     // simulated rates = experiment rates x this
+  double density_scale = 1;          // YADE-style density scaling (1 = none)
+  bool operator==(const Simulation&) const = default;
+};
+
+struct Study {
+  std::filesystem::path file;
+  std::string profile;
+  std::map<std::string, Material> materials;   // keyed by name: calcite, kieselkalk, steel, calcite_hm
+  std::vector<std::string> ballasts;           // which materials are ballast types of the study
+  std::string box_material;
+  std::vector<Sphere> clump;
+  SpecimenRecipe specimen;
+  CompressionProgramme compression;
+  ShearProgramme shear;
+  Simulation simulation;
+  int repeats = 0;
+  nlohmann::json resolved;                     // the base with the profile applied, SI-converted
+
+  const Material& material(const std::string& name) const;  // throws ConfigError
+};
+
+// Loads and validates. profile "" means the base without a patch.
+Study load_study(const std::filesystem::path& file, const std::string& profile = "");
+Study parse_study(const nlohmann::json& doc, const std::string& source_name,
+                  const std::string& profile = "");
+
+// Validates one material object (used by programs that receive a material as a JSON parameter).
+Material parse_material(const nlohmann::json& j, const std::string& source_name,
+                        const std::string& json_path, const std::string& name);
+
+// "60 GPa" -> 6e10 for dimension "pressure"; numbers pass through. Throws ConfigError.
+double parse_quantity(const nlohmann::json& value, const std::string& dimension,
+                      const std::string& where);
+
+}  // namespace ballast

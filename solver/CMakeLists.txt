@@ -1,0 +1,30 @@
+# The DEM engine. Every .cpp under src/ belongs to the library, so a new contact law or mechanism is
+# one file plus its registration line, with no build-file edit.
+file(GLOB_RECURSE BALLAST_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER BALLAST_SOLVER_SOURCES EXCLUDE REGEX "/src/geometry/")
+if(NOT BALLAST_SOLVER_SOURCES)
+  return()
+endif()
+add_library(ballast_solver ${BALLAST_SOLVER_SOURCES})
+target_include_directories(ballast_solver PUBLIC include)
+target_link_libraries(ballast_solver PUBLIC ballast_common Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE ballast_warnings)
+
+# Clump templates checked with CGAL: kept apart so CGAL's heavy headers compile once, here only.
+file(GLOB BALLAST_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/*.cpp)
+if(BALLAST_GEOMETRY_SOURCES)
+  add_library(ballast_geometry ${BALLAST_GEOMETRY_SOURCES})
+  target_include_directories(ballast_geometry PUBLIC include)
+  target_link_libraries(ballast_geometry PUBLIC ballast_common Eigen3::Eigen PRIVATE CGAL::CGAL ballast_warnings)
+endif()
+
+# Command-line programs: one file each under apps/.
+file(GLOB BALLAST_SOLVER_APPS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+foreach(app ${BALLAST_SOLVER_APPS})
+  get_filename_component(app_name ${app} NAME_WE)
+  add_executable(${app_name} ${app})
+  target_link_libraries(${app_name} PRIVATE ballast_solver CLI11::CLI11 ballast_warnings)
+  if(TARGET ballast_geometry)
+    target_link_libraries(${app_name} PRIVATE ballast_geometry)
+  endif()
+endforeach()

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(ballast_dem VERSION 0.1.0 LANGUAGES CXX)
+project(ballast_dem VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release unless told otherwise: the DEM hot loops are useless at -O0.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -6,6 +6,7 @@
 // "1 mm/min", "2822.2 kg/m3"); the loader converts to SI and rejects a unit of the wrong kind.
 // A profile is a JSON merge patch (RFC 7386) applied to the base before validation.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -84,6 +85,15 @@ struct Simulation {
   bool operator==(const Simulation&) const = default;
 };
 
+struct RecordingsSource {
+  std::string source;                // "zenodo" | "surrogate" | "auto"
+  std::string zenodo_base_url;
+  long record = 0;
+  double timeout = 0;                // s, for "auto": how long to try Zenodo before the surrogate
+  std::uint64_t surrogate_seed = 0;
+  bool operator==(const RecordingsSource&) const = default;
+};
+
 struct Study {
   std::filesystem::path file;
   std::string profile;
@@ -95,8 +105,9 @@ struct Study {
   CompressionProgramme compression;
   ShearProgramme shear;
   Simulation simulation;
+  RecordingsSource recordings;
   int repeats = 0;
-  nlohmann::json resolved;                     // the base with the profile applied, SI-converted
+  nlohmann::json resolved;                     // the base with the profile applied, units as written
 
   const Material& material(const std::string& name) const;  // throws ConfigError
 };

@@ -1,0 +1,5 @@
+foreach(m common pipeline data analysis solver paper)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
+    add_subdirectory(${m})
+  endif()
+endforeach()

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>  // cross(), used by rotate_into_new_frame
+
 #include "ballast/dem/contact_law.h"
 
 namespace ballast::dem {
@@ -52,7 +54,8 @@ struct ConicalDamage {
       s.yielding = true;
       // The radius that puts the Hertz peak pressure exactly on sigma_max at this total overlap:
       // delta_e = h R with h = (pi sigma_max / (2 E*))^2 and delta_e = delta - (R - R0) beta.
-      const double root_h = std::numbers::pi * c.sigma_max / (2.0 * c.e_star);
+      // (Grouped as YADE does, so that steps sitting exactly on sigma_max round the same way.)
+      const double root_h = std::numbers::pi * c.sigma_max / 2.0 / c.e_star;
       s.radius = (in.overlap + c.r0 * c.beta) / (root_h * root_h + c.beta);
       elastic = in.overlap - (s.radius - c.r0) * c.beta;
     }

@@ -5,10 +5,14 @@ list(FILTER BALLAST_SOLVER_SOURCES EXCLUDE REGEX "/src/geometry/")
 if(NOT BALLAST_SOLVER_SOURCES)
   return()
 endif()
-add_library(ballast_solver ${BALLAST_SOLVER_SOURCES})
-target_include_directories(ballast_solver PUBLIC include)
-target_link_libraries(ballast_solver PUBLIC ballast_common Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE ballast_warnings)
+add_library(ballast_solver_archive STATIC ${BALLAST_SOLVER_SOURCES})
+target_include_directories(ballast_solver_archive PUBLIC include PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(ballast_solver_archive PUBLIC ballast_common Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE ${HDF5_C_LIBRARIES} ballast_warnings)
+# Laws register themselves from static initialisers in files nothing else references; a plain
+# archive would let the linker drop them, so every consumer links the archive whole.
+add_library(ballast_solver INTERFACE)
+target_link_libraries(ballast_solver INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,ballast_solver_archive>")
 
 # Clump templates checked with CGAL: kept apart so CGAL's heavy headers compile once, here only.
 file(GLOB BALLAST_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/*.cpp)

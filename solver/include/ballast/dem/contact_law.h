@@ -12,6 +12,7 @@
 // and one registration line in its .cpp (the registry lives in solver/, see law_registry.h). The force loop is a template over the law,
 // so evaluate() inlines into the hot loop; only the choice of loop is virtual (once per step).
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <nlohmann/json.hpp>
 
 #include "ballast/config.h"

@@ -1,0 +1,173 @@
+#pragma once
+// The contact-force pass of one step. ForceLoop is what the engine calls (once per step, virtual);
+// LawForceLoop<Law> is the loop itself, a template so that Law::evaluate inlines into it. Each pair
+// writes only its own slots, so the pass is race-free with any number of threads.
+//
+// Geometry is YADE's ScGeom (Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom with hertzian=True):
+// overlap, normal from body 1 to body 2, contact point in the middle of the overlap (on the wall for
+// a wall), the ratcheting-free relative velocity with YADE's factor (R1+R2)/(R1+R2-delta), and the
+// tilt and twist axes from the previous step's normal. A sphere pair becomes a contact when it
+// overlaps (YADE: (R1+R2)^2 > d^2), a wall pair at zero gap; both end when the overlap is negative.
+#include <cmath>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "ballast/config.h"
+#include "ballast/dem/contact/pair_list.h"
+#include "ballast/dem/contact/pair_table.h"
+#include "ballast/dem/contact/wall_geometry.h"
+#include "ballast/dem/contact_law.h"
+#include "ballast/dem/model/spheres.h"
+
+namespace ballast::dem {
+
+struct ForceContext {
+  const Spheres& spheres;
+  std::span<const PlacedWall> walls;
+  std::span<const PairConstants> constants;
+  double dt;
+};
+
+class ForceLoop {
+ public:
+  virtual ~ForceLoop() = default;
+  virtual const char* law() const = 0;
+  virtual PairConstants combine(const Material& a, const Material& b, double r0) const = 0;
+  virtual void sphere_pairs(const ForceContext& ctx, PairList& pairs) const = 0;
+  virtual void wall_pairs(const ForceContext& ctx, PairList& pairs) const = 0;
+};
+
+namespace detail {
+
+inline void clear_slot(PairList& pl, std::size_t p) {
+  pl.force[p].setZero();
+  pl.torque_first[p].setZero();
+  pl.torque_second[p].setZero();
+  pl.normal_force[p] = 0;
+  pl.normal_stiffness[p] = 0;
+}
+
+// Relative velocity of body 2 with respect to body 1 (ScGeom::getIncidentVel, avoidGranularRatcheting).
+inline Vec3 incident_velocity(const Vec3& v1, const Vec3& w1, double r1, const Vec3& v2, const Vec3& w2,
+                              double r2, double overlap, const Vec3& n) {
+  const double alpha = (r1 + r2) / (r1 + r2 - overlap);
+  return (v2 - v1) * alpha + w2.cross(-r2 * n) - w1.cross(r1 * n);
+}
+
+inline void fill_kinematics(ContactInput& in, const ContactState& s, const Vec3& v_rel, const Vec3& w1,
+                            const Vec3& w2, double dt) {
+  if (in_contact(s)) {
+    in.tilt_axis = s.normal.cross(in.normal);
+    in.twist_axis = (0.5 * dt * s.normal.dot(w1 + w2)) * s.normal;
+  }
+  in.normal_velocity = in.normal.dot(v_rel);
+  in.tangential_velocity = v_rel - in.normal_velocity * in.normal;
+  in.shear_increment = in.tangential_velocity * dt;
+}
+
+inline double reduced_mass(double inverse_mass1, double inverse_mass2) {
+  const double sum = inverse_mass1 + inverse_mass2;
+  return sum > 0 ? 1.0 / sum : 0.0;
+}
+
+}  // namespace detail
+
+template <class Law>
+class LawForceLoop final : public ForceLoop {
+ public:
+  explicit LawForceLoop(typename Law::Params params) : params_(std::move(params)) {}
+  const char* law() const override { return Law::name; }
+  PairConstants combine(const Material& a, const Material& b, double r0) const override {
+    return Law::combine(a, b, r0, params_);
+  }
+  void sphere_pairs(const ForceContext& ctx, PairList& pl) const override;
+  void wall_pairs(const ForceContext& ctx, PairList& pl) const override;
+
+ private:
+  typename Law::Params params_;
+};
+
+template <class Law>
+void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) const {
+  const Spheres& s = ctx.spheres;
+  const auto n = static_cast<std::ptrdiff_t>(pl.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const std::uint32_t i = pl.first[p], j = pl.second[p];
+    ContactState& st = pl.state[p];
+    const Vec3 d = s.position[j] - s.position[i];
+    const double r1 = s.radius[i], r2 = s.radius[j];
+    const double d2 = d.squaredNorm();
+    if (!in_contact(st) && !((r1 + r2) * (r1 + r2) - d2 > 0)) {
+      detail::clear_slot(pl, p);
+      continue;
+    }
+    const double dist = std::sqrt(d2);
+    ContactInput in;
+    in.overlap = r1 + r2 - dist;
+    if (in.overlap < 0) {  // YADE erases the interaction: the history goes with it
+      st = ContactState{};
+      detail::clear_slot(pl, p);
+      continue;
+    }
+    in.normal = d / dist;
+    const Vec3 v_rel = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], r1, s.velocity[j],
+                                                 s.angular_velocity[j], r2, in.overlap, in.normal);
+    detail::fill_kinematics(in, st, v_rel, s.angular_velocity[i], s.angular_velocity[j], ctx.dt);
+    in.reduced_mass = detail::reduced_mass(s.inverse_mass[i], s.inverse_mass[j]);
+    const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
+    st.normal = in.normal;
+    const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
+    const Vec3 nf = in.normal.cross(f);
+    pl.force[p] = f;
+    pl.torque_first[p] = (r1 - 0.5 * in.overlap) * nf;
+    pl.torque_second[p] = (r2 - 0.5 * in.overlap) * nf;
+    pl.normal_force[p] = out.normal_force;
+    pl.normal_stiffness[p] = out.kn;
+  }
+}
+
+template <class Law>
+void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const {
+  const Spheres& s = ctx.spheres;
+  const auto n = static_cast<std::ptrdiff_t>(pl.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t p = 0; p < n; ++p) {
+    const PlacedWall& w = ctx.walls[pl.first[p]];
+    const std::uint32_t k = pl.second[p];
+    ContactState& st = pl.state[p];
+    const double r = s.radius[k];
+    const WallGap gap = wall_gap(w, s.position[k], r);
+    if (!gap.valid || gap.overlap < 0) {
+      st = ContactState{};
+      detail::clear_slot(pl, p);
+      continue;
+    }
+    ContactInput in;
+    in.overlap = gap.overlap;
+    in.normal = gap.normal;
+    const Vec3 v_rel = detail::incident_velocity(w.velocity, Vec3::Zero(), hertzian_wall_factor * r,
+                                                 s.velocity[k], s.angular_velocity[k], r, in.overlap,
+                                                 in.normal);
+    detail::fill_kinematics(in, st, v_rel, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
+    in.reduced_mass = detail::reduced_mass(0.0, s.inverse_mass[k]);
+    const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
+    st.normal = in.normal;
+    const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
+    pl.force[p] = f;
+    pl.torque_first[p].setZero();
+    pl.torque_second[p] = gap.distance * in.normal.cross(f);
+    pl.normal_force[p] = out.normal_force;
+    pl.normal_stiffness[p] = out.kn;
+  }
+}
+
+template <class Law>
+std::unique_ptr<ForceLoop> make_law_force_loop(const nlohmann::json& params, const std::string& where) {
+  return std::make_unique<LawForceLoop<Law>>(Law::parse(params, where));
+}
+
+}  // namespace ballast::dem

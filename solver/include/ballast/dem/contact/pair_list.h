@@ -1,0 +1,50 @@
+#pragma once
+// Candidate pairs from the neighbour search with their contact history and the forces of the last
+// evaluation, one array per field. Sphere pairs are sorted by (first, second) with first < second;
+// wall pairs hold the wall in `first` and the sphere in `second` and are sorted by (second, first).
+// The sort order fixes the order in which forces are summed, so results do not depend on threads.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "ballast/dem/contact_law.h"
+
+namespace ballast::dem {
+
+// A zero normal marks "no contact": the pair is a neighbour, but its history is empty.
+inline bool in_contact(const ContactState& s) { return s.normal.squaredNorm() > 0; }
+
+struct PairList {
+  std::vector<std::uint32_t> first, second;
+  std::vector<std::uint32_t> type;       // index into the pair-constant table
+  std::vector<ContactState> state;
+  // Last force evaluation; zero where the pair does not touch.
+  std::vector<Vec3> force;               // N, on body `first` (YADE's f); body `second` gets -f
+  std::vector<Vec3> torque_first;        // N m, on body `first` about its centre
+  std::vector<Vec3> torque_second;       // N m, on body `second` about its centre
+  std::vector<double> normal_force;      // N, >= 0
+  std::vector<double> normal_stiffness;  // N/m, the law's kn
+
+  std::size_t size() const { return first.size(); }
+  void resize(std::size_t n) {
+    first.resize(n);
+    second.resize(n);
+    type.resize(n);
+    state.resize(n);
+    force.assign(n, Vec3::Zero());
+    torque_first.assign(n, Vec3::Zero());
+    torque_second.assign(n, Vec3::Zero());
+    normal_force.assign(n, 0.0);
+    normal_stiffness.assign(n, 0.0);
+  }
+};
+
+// Which pairs touch each sphere, for the per-sphere gather. Built with the lists.
+struct Incidence {
+  std::vector<std::uint32_t> first_begin;    // sphere pairs p in [first_begin[s], first_begin[s+1]) have first == s
+  std::vector<std::uint32_t> second_begin;   // second_pairs[second_begin[s] .. second_begin[s+1]) have second == s
+  std::vector<std::uint32_t> second_pairs;   // sphere-pair indices, ascending within a sphere
+  std::vector<std::uint32_t> wall_begin;     // wall pairs [wall_begin[s], wall_begin[s+1]) have second == s
+};
+
+}  // namespace ballast::dem

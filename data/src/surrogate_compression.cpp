@@ -1,0 +1,130 @@
+// The compression surrogate: a manual operator drives the force through the programme of Fig. 3,
+// and a hysteretic path model turns the force history into the plate's vertical path.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "ballast/data/error.h"
+#include "ballast/data/random.h"
+#include "ballast/data/surrogate.h"
+
+namespace ballast::data {
+
+namespace {
+
+enum class Phase { idle, ramp, hold };
+
+struct Segment {
+  Phase phase;
+  double duration;      // s
+  double from, to;      // N (equal for holds, apart from relaxation)
+  double creep = 0;     // m of path that creeps during this hold
+};
+
+// Fig. 3 as a manual operator runs it: stepped loading through the levels, each held for `hold`
+// (the first cycle's levels and the top level for `long_hold`), direct unloading to the force
+// between cycles, and complete unloading at the end. Levels, hold times and rates vary.
+std::vector<Segment> operator_programme(const CompressionProgramme& p, const CompressionPlan& plan,
+                                        const SurrogateKnobs& k, Rng& rng) {
+  if (p.levels.empty() || p.cycles < 1) throw DataError("compression programme: no levels or cycles");
+  std::vector<Segment> s;
+  s.push_back({Phase::idle, rng.uniform(5, k.initial_idle_max), 0, 0});
+  double force = 0;
+  const double level_creep = plan.settlement * k.level_creep_share;
+  for (int cycle = 0; cycle < p.cycles; ++cycle) {
+    for (std::size_t i = 0; i < p.levels.size(); ++i) {
+      const bool is_top = i + 1 == p.levels.size();
+      const double target = p.levels[i] + rng.normal(0, k.level_deviation);
+      s.push_back({Phase::ramp, std::abs(target - force) / rng.uniform(k.loading_rate[0], k.loading_rate[1]), force, target});
+      const double nominal = (cycle == 0 || is_top) ? p.long_hold : p.hold;
+      const double duration = std::max(0.5 * nominal, nominal + rng.normal(0, k.hold_jitter) + rng.uniform(0, k.reaction_delay));
+      double creep = is_top ? plan.settlement * k.top_creep_share : level_creep;
+      if (cycle == 0 && i == 0) creep += plan.initial_path * k.initial_path_creep;
+      const double relaxed = target - k.hold_relaxation * rng.uniform(0.5, 1.5);
+      s.push_back({Phase::hold, duration, target, relaxed, creep});
+      force = relaxed;
+    }
+    const bool last = cycle + 1 == p.cycles;
+    const double between = last ? 0.0 : std::max(0.0, p.unload_level + rng.normal(0, 0.2 * k.level_deviation));
+    s.push_back({Phase::ramp, (force - between) / rng.uniform(k.unloading_rate[0], k.unloading_rate[1]), force, between});
+    s.push_back({Phase::hold, last ? rng.uniform(10, 30) : k.unload_hold + rng.uniform(-10, 10), between, between});
+    force = between;
+  }
+  return s;
+}
+
+// Loading compliance: 1/B, rising near the top level (the flattening of Fig. 11b).
+struct PathModel {
+  double stiffness, top, knee, gain;
+  double unload_compliance = 0;
+
+  double excess(double f) const { return std::max(0.0, (f - knee) / (top - knee)); }
+  // Path gained loading from a to b.
+  double loading_path(double a, double b) const {
+    const double ua = excess(a), ub = excess(b);
+    return ((b - a) + gain * (top - knee) / 3.0 * (ub * ub * ub - ua * ua * ua)) / stiffness;
+  }
+};
+
+double ease(double x) { return 0.5 - 0.5 * std::cos(std::numbers::pi * x); }
+
+}  // namespace
+
+SensorSeries simulate_compression(const CompressionPlan& plan, const CompressionProgramme& programme,
+                                  const SurrogateKnobs& k, const SensorPositions& positions, double sample_interval) {
+  Rng rng(plan.seed);
+  const std::vector<Segment> segments = operator_programme(programme, plan, k, rng);
+  const double top = programme.levels.back();
+  PathModel model{plan.stiffness, top, k.flattening_start * top, k.flattening_gain};
+  // Unloading gives back all but the hysteretic share of the settlement of a nominal cycle.
+  const double hysteretic = plan.settlement *
+                            (1.0 - k.top_creep_share - k.level_creep_share * double(programme.levels.size() - 1));
+  const double span = top - programme.unload_level;
+  model.unload_compliance = (model.loading_path(programme.unload_level, top) - hysteretic) / span;
+  const double initial_force = k.initial_path_force * programme.levels.front();
+  const double initial_instant = plan.initial_path * (1.0 - k.initial_path_creep);
+
+  SensorSeries out;
+  const int per_sample = std::max(1, int(std::lround(sample_interval / k.fine_step)));
+  const double dt = sample_interval / per_sample;
+  double path = 0, force = 0, peak_force = 0;
+  long step = 0;
+  auto record = [&] {
+    const long now = step++;
+    if (now % per_sample != 0) return;
+    out.time.push_back(double(now) * dt);
+    out.normal_force.push_back(force + rng.normal(0, k.load_cell_noise));
+    const double tilt = plan.tilt_start + plan.tilt_per_path * path;
+    const double gx = std::tan(tilt) * std::cos(plan.tilt_direction), gy = std::tan(tilt) * std::sin(plan.tilt_direction);
+    for (int s = 0; s < 4; ++s)
+      out.sensors[s].push_back(path + gx * positions[s][0] + gy * positions[s][1] +
+                               rng.normal(0, k.sensor_noise_compression));
+  };
+  for (const Segment& seg : segments) {
+    const long steps = std::max(1L, std::lround(seg.duration / dt));
+    for (long i = 0; i < steps; ++i) {
+      record();
+      const double x0 = double(i) / double(steps), x1 = double(i + 1) / double(steps);
+      const double f0 = force;
+      const double f1 = seg.phase == Phase::ramp ? seg.from + (seg.to - seg.from) * ease(x1)
+                        : seg.phase == Phase::hold ? seg.from + (seg.to - seg.from) * (1 - std::exp(-5 * x1))
+                                                   : 0.0;
+      path += f1 > f0 ? model.loading_path(f0, f1) : model.unload_compliance * (f1 - f0);
+      if (f1 > peak_force) {
+        // The initial path: stones re-orient and break under the first, smallest loads.
+        path += initial_instant * (std::exp(-peak_force / initial_force) - std::exp(-f1 / initial_force));
+        peak_force = f1;
+      }
+      if (seg.phase == Phase::hold) {
+        const double tau = std::min(30.0, seg.duration / 4);
+        path += seg.creep * (std::exp(-x0 * seg.duration / tau) - std::exp(-x1 * seg.duration / tau)) /
+                (1 - std::exp(-seg.duration / tau));
+      }
+      force = f1;
+    }
+  }
+  record();
+  return out;
+}
+
+}  // namespace ballast::data

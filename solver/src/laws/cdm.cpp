@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "ballast/dem/law_registry.h"
+
 namespace ballast::dem {
 namespace {
 
@@ -82,5 +84,7 @@ PairConstants ConicalDamage::combine(const Material& a, const Material& b, doubl
   }
   return c;
 }
+
+BALLAST_REGISTER_LAW(ConicalDamage);
 
 }  // namespace ballast::dem

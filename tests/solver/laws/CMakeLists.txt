@@ -6,5 +6,6 @@ target_link_libraries(ballast_yade_oracle PUBLIC ballast_solver GTest::gtest PRI
 target_compile_definitions(ballast_yade_oracle PRIVATE BALLAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 ballast_add_test(cdm_law_test
-  SOURCES cdm_closed_forms_test.cpp cdm_regression_test.cpp cdm_yade_oracle_test.cpp
+  SOURCES cdm_closed_forms_test.cpp cdm_tangential_test.cpp cdm_validation_test.cpp
+          cdm_regression_test.cpp cdm_yade_oracle_test.cpp
   LIBS ballast_yade_oracle ballast_solver)

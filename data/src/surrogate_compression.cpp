@@ -30,7 +30,6 @@ std::vector<Segment> operator_programme(const CompressionProgramme& p, const Com
   std::vector<Segment> s;
   s.push_back({Phase::idle, rng.uniform(5, k.initial_idle_max), 0, 0});
   double force = 0;
-  const double level_creep = plan.settlement * k.level_creep_share;
   for (int cycle = 0; cycle < p.cycles; ++cycle) {
     for (std::size_t i = 0; i < p.levels.size(); ++i) {
       const bool is_top = i + 1 == p.levels.size();
@@ -38,7 +37,7 @@ std::vector<Segment> operator_programme(const CompressionProgramme& p, const Com
       s.push_back({Phase::ramp, std::abs(target - force) / rng.uniform(k.loading_rate[0], k.loading_rate[1]), force, target});
       const double nominal = (cycle == 0 || is_top) ? p.long_hold : p.hold;
       const double duration = std::max(0.5 * nominal, nominal + rng.normal(0, k.hold_jitter) + rng.uniform(0, k.reaction_delay));
-      double creep = is_top ? plan.settlement * k.top_creep_share : level_creep;
+      double creep = is_top ? plan.settlement * k.top_creep_share : 0.0;
       if (cycle == 0 && i == 0) creep += plan.initial_path * k.initial_path_creep;
       const double relaxed = target - k.hold_relaxation * rng.uniform(0.5, 1.5);
       s.push_back({Phase::hold, duration, target, relaxed, creep});
@@ -77,8 +76,7 @@ SensorSeries simulate_compression(const CompressionPlan& plan, const Compression
   const double top = programme.levels.back();
   PathModel model{plan.stiffness, top, k.flattening_start * top, k.flattening_gain};
   // Unloading gives back all but the hysteretic share of the settlement of a nominal cycle.
-  const double hysteretic = plan.settlement *
-                            (1.0 - k.top_creep_share - k.level_creep_share * double(programme.levels.size() - 1));
+  const double hysteretic = plan.settlement * (1.0 - k.top_creep_share);
   const double span = top - programme.unload_level;
   model.unload_compliance = (model.loading_path(programme.unload_level, top) - hysteretic) / span;
   const double initial_force = k.initial_path_force * programme.levels.front();
@@ -94,7 +92,7 @@ SensorSeries simulate_compression(const CompressionPlan& plan, const Compression
     if (now % per_sample != 0) return;
     out.time.push_back(double(now) * dt);
     out.normal_force.push_back(force + rng.normal(0, k.load_cell_noise));
-    const double tilt = plan.tilt_start + plan.tilt_per_path * path;
+    const double tilt = plan.tilt_per_path * path;
     const double gx = std::tan(tilt) * std::cos(plan.tilt_direction), gy = std::tan(tilt) * std::sin(plan.tilt_direction);
     for (int s = 0; s < 4; ++s)
       out.sensors[s].push_back(path + gx * positions[s][0] + gy * positions[s][1] +

@@ -82,7 +82,6 @@ void plan_compression(const BallastTargets& b, int n, std::uint64_t seed, const 
     p.stiffness = stiffness[median ? median_slot : slots[next]];
     p.settlement = settlement[median ? median_slot : settlement_slots[next]];
     if (!median) ++next;
-    p.tilt_start = rng.uniform(0, k.tilt_start);
     p.tilt_per_path = rng.uniform(0, k.tilt_per_path);
     p.tilt_direction = rng.uniform(0, 2 * std::numbers::pi);
     out.push_back(p);

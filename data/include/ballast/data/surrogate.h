@@ -30,22 +30,22 @@ struct SurrogateKnobs {
   std::array<double, 2> unloading_rate{800, 1500};   // N/s
   double unload_hold = 30;                   // s, pause at the force between cycles
   double initial_idle_max = 40;              // s, recording before the operator starts loading
-  std::array<double, 2> initial_path{0.15e-3, 0.95e-3};  // m, first-loading path (paper: < 1 mm)
+  std::array<double, 2> initial_path{0.1e-3, 0.75e-3};   // m, below 15 kN; with the elastic part < 1 mm
   double initial_path_force = 0.15;          // fraction of the first level over which it mostly happens
   double initial_path_creep = 0.2;           // fraction of it that creeps during the first hold
   double flattening_start = 0.87;            // fraction of the top level where the curve flattens
   double flattening_gain = 1.5;              // extra compliance at the top level (x 1/B)
   double settlement_spread = 0.2;            // +- fraction of the per-cycle settlement between tests
-  double top_creep_share = 0.3;              // share of the settlement that creeps at the top level
-  double level_creep_share = 0.03;           // share that creeps at each other level
+  // Creep only at the top level: holds between 15 and 25 kN stay creep-free, so that B measured there
+  // is the constructed stiffness.
+  double top_creep_share = 0.4;              // share of the settlement that creeps at the top level
   double tilt_per_path = 0.5;                // rad/m, compression plate tilt growth (at most)
-  double tilt_start = 1e-3;                  // rad, at most
   double friction_spread = 0.05;             // +- fraction of tan(phi) between repeats
   double dilation_spread = 0.10;             // +- fraction of tan(psi) between repeats
   double shear_force_noise = 0.02;           // fraction of the force, Ornstein-Uhlenbeck
   double shear_force_rise = 3e-3;            // m, length scale of the shear force's rise
   double shear_hardening = 0.1;              // residual growth over the test, fraction
-  double contraction_base = 0.25e-3;         // m, initial contraction at zero normal load
+  double contraction_base = 0.3e-3;          // m, initial contraction at zero normal load
   double contraction_per_load = 0.01e-6;     // m/N
   double contraction_length = 1.5e-3;        // m
   double dilation_onset = 3e-3;              // m
@@ -63,7 +63,7 @@ struct CompressionPlan {
   double stiffness = 0;        // N/m, B
   double initial_path = 0;     // m
   double settlement = 0;       // m per cycle
-  double tilt_start = 0, tilt_per_path = 0, tilt_direction = 0;
+  double tilt_per_path = 0, tilt_direction = 0;  // rad/m, rad
 };
 
 struct ShearPlan {

@@ -1,0 +1,6 @@
+add_library(ballast_data_testing STATIC support/direct_metrics.cpp support/loopback_server.cpp surrogate_fixture.cpp)
+target_include_directories(ballast_data_testing PUBLIC support ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ballast_data_testing PUBLIC ballast_data Threads::Threads PRIVATE ballast_warnings)
+target_compile_definitions(ballast_data_testing PRIVATE BALLAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+ballast_add_test(DataSurrogateTests SOURCES test_surrogate.cpp test_bundled_surrogate.cpp LIBS ballast_data_testing)

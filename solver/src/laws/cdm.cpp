@@ -49,23 +49,19 @@ PairConstants ConicalDamage::combine(const Material& a, const Material& b, doubl
   c.r0 = r0;
   c.mu0 = std::min(a.friction, b.friction);  // YADE: tan(min(friction angle))
 
-  if (!is_cdm(a) && !is_cdm(b)) {
-    // YADE hands such a pair to Ip2_FrictMat_FrictMat_MindlinPhys: plain Hertz with the shear
-    // stiffness of mean moduli, 4 G_mean/(2 - nu_mean) sqrt(R delta) = 8 g_star sqrt(R delta).
-    const double nu_mean = 0.5 * (a.poisson + b.poisson);
-    c.g_star = 0.5 * (ga + gb) / (2.0 * (2.0 - nu_mean));
-  } else if (is_cdm(a) && is_cdm(b)) {
+  if (is_cdm(a) && is_cdm(b)) {
     c.sigma_max = std::min(*a.sigma_max, *b.sigma_max);
     c.beta = std::max(*a.beta, *b.beta);  // the smaller cone angle has the larger beta
     c.c1 = std::min(a.c1, b.c1);
     c.c2 = std::min(a.c2, b.c2);
-  } else {
+  } else if (is_cdm(a) || is_cdm(b)) {
     const Material& damaged = is_cdm(a) ? a : b;
     c.sigma_max = *damaged.sigma_max;
     c.beta = *damaged.beta;  // friction against a plain material (the box) stays constant
     if (a.poisson <= 0 || b.poisson <= 0)
       refuse(a, b, "both Poisson ratios must be > 0 for a CDM material against a plain one");
-  }
+  }  // Two plain materials keep sigma_max = 0: Hertz-Mindlin without yield (YADE 2023.02a's
+     // MindlinPhys also takes Mindlin's G* for the shear stiffness).
   c.kno = 4.0 / 3.0 * c.e_star * std::sqrt(r0);
   c.kso = 8.0 * c.g_star * std::sqrt(r0);
 

@@ -9,3 +9,11 @@ ballast_add_test(cdm_law_test
   SOURCES cdm_closed_forms_test.cpp cdm_tangential_test.cpp cdm_validation_test.cpp
           cdm_regression_test.cpp cdm_yade_oracle_test.cpp
   LIBS ballast_yade_oracle ballast_solver)
+
+ballast_add_test(hm_law_oracle_test
+  SOURCES hm_yade_oracle_test.cpp
+  LIBS ballast_yade_oracle ballast_solver)
+
+ballast_add_test(contact_statistics_test
+  SOURCES contact_statistics_test.cpp
+  LIBS ballast_solver)

@@ -130,16 +130,16 @@ TEST(CdmCombination, CdmPairTakesTheWeakerValues) {
   EXPECT_NEAR(c.g_star, 1.0 / (1.8 / 25e9 + 1.8 / 12.5e9), 1e-3);
 }
 
-TEST(CdmCombination, PlainPairIsYadesHertzMindlin) {
+TEST(CdmCombination, PlainPairIsHertzMindlinWithoutYield) {
   Material s = steel(), t = steel();
   t.name = "other";
   t.young = 100e9;
   t.poisson = 0.3;
   const PairConstants c = ConicalDamage::combine(s, t, 1e-3, {});
   EXPECT_EQ(c.sigma_max, 0.0);  // no yielding
-  // 8 g_star sqrt(R) must equal YADE HM's kso = 2 sqrt(4R) G_mean/(2 - nu_mean)
-  const double g_mean = 0.5 * (200e9 / 2.56 + 100e9 / 2.6), nu_mean = 0.29;
-  EXPECT_NEAR(c.kso, 2 * std::sqrt(4e-3) * g_mean / (2 - nu_mean), 1e-6 * c.kso);
+  // YADE 2023.02a's MindlinPhys: kso = 8 sqrt(R) G*, Mindlin's G* (data/hm_wall_* record it)
+  const double g_star = 1.0 / (1.72 / (200e9 / 2.56) + 1.7 / (100e9 / 2.6));
+  EXPECT_NEAR(c.kso, 8 * std::sqrt(1e-3) * g_star, 1e-9 * c.kso);
   ContactState st;
   ContactInput in;
   in.overlap = 1e-4;

@@ -162,8 +162,10 @@ Geometry yade_geometry(const Case& c, const std::array<Vec3, 2>& x, const std::a
   // Both functors use McNamara's ratcheting-free relative velocity by default.
   const double alpha = (g.radius1 + g.radius2) / (g.radius1 + g.radius2 - in.overlap);
   const Vec3 rel = (v[1] - v[0]) * alpha + w[1].cross(-g.radius2 * in.normal) - w[0].cross(g.radius1 * in.normal);
-  in.normal_velocity = in.normal.dot(rel);
-  in.tangential_velocity = rel - in.normal_velocity * in.normal;
+  in.tangential_velocity = rel - in.normal.dot(rel) * in.normal;
+  // YADE 2023.02a's HM dashpot takes the plain normal velocity, without McNamara's factor
+  // (data/hm_sphere_slide_damped: normalViscous / cn equals n.(v2 - v1) to the last digit).
+  in.normal_velocity = in.normal.dot(v[1] - v[0]);
   in.shear_increment = in.tangential_velocity * c.dt;
   const double m1 = c.bodies[0].mass, m2 = b2.mass;
   if (!c.bodies[0].dynamic && b2.dynamic) in.reduced_mass = m2;

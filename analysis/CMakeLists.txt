@@ -19,3 +19,11 @@ add_library(ballast_analysis
   src/warping_window.cpp)
 target_include_directories(ballast_analysis PUBLIC include)
 target_link_libraries(ballast_analysis PUBLIC ballast_common nlohmann_json::nlohmann_json PRIVATE ballast_warnings)
+
+add_executable(analyse
+  apps/analyse.cpp
+  apps/compare_command.cpp
+  apps/compression_command.cpp
+  apps/options.cpp
+  apps/shear_command.cpp)
+target_link_libraries(analyse PRIVATE ballast_analysis ballast_common CLI11::CLI11 ballast_warnings)

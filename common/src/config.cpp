@@ -1,5 +1,6 @@
 #include "ballast/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -296,6 +297,19 @@ Study parse_study(const nlohmann::json& doc, const std::string& source, const st
     if (!s.materials.count(name)) r.fail("ballasts", "'" + name + "' is not a material in /materials");
     s.ballasts.push_back(name);
   }
+  ObjectReader models = r.object("models");
+  for (const auto& [name, value] : resolved["models"].items()) {
+    if (name.starts_with("_")) continue;
+    ObjectReader m = models.object(name);
+    Model model{name, m.string("material"), m.string("law"), m.string("ballast")};
+    if (!s.materials.count(model.material)) m.fail("material", "'" + model.material + "' is not in /materials");
+    if (std::find(s.ballasts.begin(), s.ballasts.end(), model.ballast) == s.ballasts.end())
+      m.fail("ballast", "'" + model.ballast + "' is not in /ballasts");
+    if (model.law.empty()) m.fail("law", "expected a contact-law name");
+    m.finish();
+    s.models[name] = model;
+  }
+  models.finish();
   s.box_material = r.string("box_material");
   if (!s.materials.count(s.box_material))
     r.fail("box_material", "'" + s.box_material + "' is not a material in /materials");

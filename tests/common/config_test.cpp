@@ -66,6 +66,9 @@ TEST(Config, PaperTable1InSI) {
   EXPECT_NEAR(s.shear.speed, 1e-3 / 60, 1e-18);
   EXPECT_EQ(s.repeats, 3);
   EXPECT_EQ(s.recordings.record, 1423742);
+  ASSERT_EQ(s.models.size(), 3u);
+  EXPECT_EQ(s.models.at("calcite_hm").law, "hertz_mindlin");
+  EXPECT_EQ(s.models.at("calcite_hm").ballast, "calcite");
 }
 
 TEST(Config, QuickProfileIsAMergePatch) {
@@ -146,6 +149,15 @@ TEST(Config, MissingKeyAndDanglingReference) {
   doc = paper_json();
   doc["ballasts"] = {"granite"};
   expect_error(doc, {"/ballasts", "granite"});
+}
+
+TEST(Config, ModelsReferToKnownMaterialsAndBallasts) {
+  auto doc = paper_json();
+  doc["models"]["calcite_hm"]["material"] = "basalt";
+  expect_error(doc, {"/models/calcite_hm/material", "basalt"});
+  doc = paper_json();
+  doc["models"]["calcite_hm"]["ballast"] = "calcite_hm";
+  expect_error(doc, {"/models/calcite_hm/ballast"});
 }
 
 TEST(Config, InvalidJsonGivesLineAndColumn) {

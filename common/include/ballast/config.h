@@ -94,11 +94,22 @@ struct RecordingsSource {
   bool operator==(const RecordingsSource&) const = default;
 };
 
+// One simulated model of the study: a material, the contact law it runs with, and the ballast whose
+// recordings it is compared with (the HM comparison set runs on Calcite's recordings).
+struct Model {
+  std::string name;
+  std::string material;
+  std::string law;       // a registered contact-law name of the solver, e.g. "cdm", "hertz_mindlin"
+  std::string ballast;
+  bool operator==(const Model&) const = default;
+};
+
 struct Study {
   std::filesystem::path file;
   std::string profile;
   std::map<std::string, Material> materials;   // keyed by name: calcite, kieselkalk, steel, calcite_hm
   std::vector<std::string> ballasts;           // which materials are ballast types of the study
+  std::map<std::string, Model> models;         // keyed by model name
   std::string box_material;
   std::vector<Sphere> clump;
   SpecimenRecipe specimen;

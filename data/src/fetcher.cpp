@@ -163,7 +163,7 @@ class Fetcher {
     std::string last_problem;
     for (const std::string& url : f.urls) {
       for (int attempt = 1;; ++attempt) {
-        std::uint64_t resume = fs::exists(part) ? fs::file_size(part) : 0;
+        std::uint64_t resume = fs::is_regular_file(part) ? fs::file_size(part) : 0;
         if (f.size && resume >= *f.size) resume = 0;  // nothing to resume; a stale or oversized part
         PartFile sink(part, resume);
         ProgressBar bar(o_.log, f.key);

@@ -4,3 +4,4 @@ target_link_libraries(ballast_data_testing PUBLIC ballast_data Threads::Threads 
 target_compile_definitions(ballast_data_testing PRIVATE BALLAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 ballast_add_test(DataSurrogateTests SOURCES test_surrogate.cpp test_bundled_surrogate.cpp LIBS ballast_data_testing)
+ballast_add_test(DataFetcherTests SOURCES test_fetcher.cpp test_source.cpp LIBS ballast_data_testing)

@@ -25,6 +25,7 @@ const std::map<std::string, std::vector<Unit>>& unit_table() {
       {"force", {{"N", 1}, {"kN", 1e3}}},
       {"velocity", {{"m/s", 1}, {"mm/s", 1e-3}, {"mm/min", 1e-3 / 60}}},
       {"time", {{"s", 1}, {"ms", 1e-3}, {"min", 60}, {"h", 3600}}},
+      {"force_rate", {{"N/s", 1}, {"kN/s", 1e3}, {"N/min", 1.0 / 60}, {"kN/min", 1e3 / 60}}},
       {"dimensionless", {{"1", 1}}},
   };
   return t;
@@ -166,6 +167,9 @@ CompressionProgramme parse_compression(ObjectReader r) {
   c.long_hold = r.positive("long_hold", "time");
   c.unload_level = r.non_negative("unload_level", "force");
   if (c.unload_level >= c.levels.front()) r.fail("unload_level", "must lie below the first level");
+  c.unload_hold = r.positive("unload_hold", "time");
+  c.loading_rate = r.positive("loading_rate", "force_rate");
+  c.unloading_rate = r.positive("unloading_rate", "force_rate");
   r.finish();
   return c;
 }
@@ -177,6 +181,7 @@ ShearProgramme parse_shear(ObjectReader r) {
     if (!(f > 0)) r.fail("normal_loads", "every normal load must be > 0");
   s.path = r.positive("path", "length");
   s.speed = r.positive("speed", "velocity");
+  s.consolidation_hold = r.non_negative("consolidation_hold", "time");
   r.finish();
   return s;
 }
@@ -187,6 +192,16 @@ Simulation parse_simulation(ObjectReader r) {
   s.loading_rate_scale = r.positive("loading_rate_scale", "dimensionless");
   s.density_scale = r.positive("density_scale", "dimensionless");
   if (s.density_scale < 1) r.fail("density_scale", "must be >= 1 (it scales densities up)");
+  s.recording_interval = r.positive("recording_interval", "time");
+  s.shear_ramp = r.non_negative("shear_ramp", "length");
+  ObjectReader servo = r.object("servo");
+  // The bounds that keep the servo stable on Hertz contacts (force_servo.h).
+  s.servo.gain = servo.in_open("gain", 0, 4.0 / 3.0);
+  s.servo.integral_gain = servo.quantity("integral_gain", "dimensionless");
+  if (!(s.servo.integral_gain >= 0 && s.servo.integral_gain < s.servo.gain))
+    servo.fail("integral_gain", "must lie in [0, gain)");
+  s.servo.max_speed = servo.positive("max_speed", "velocity");
+  servo.finish();
   r.finish();
   return s;
 }
@@ -325,6 +340,8 @@ Study parse_study(const nlohmann::json& doc, const std::string& source, const st
   s.compression = parse_compression(r.object("compression"));
   s.shear = parse_shear(r.object("shear"));
   s.simulation = parse_simulation(r.object("simulation"));
+  if (s.simulation.shear_ramp >= s.shear.path)
+    throw ConfigError(source + ": /simulation/shear_ramp: must be shorter than /shear/path");
   s.recordings = parse_recordings(r.object("recordings"));
   s.repeats = static_cast<int>(r.integer("repeats", 1));
   r.finish();

@@ -68,6 +68,9 @@ struct CompressionProgramme {
   double hold = 0;                   // s, a level's hold
   double long_hold = 0;              // s, the first cycle's levels and the top level
   double unload_level = 0;           // N, the force between cycles
+  double unload_hold = 0;            // s, the hold at unload_level and after the final unloading
+  double loading_rate = 0;           // N/s, of the experiment's ramps up
+  double unloading_rate = 0;         // N/s, of its ramps down
   bool operator==(const CompressionProgramme&) const = default;
 };
 
@@ -75,13 +78,25 @@ struct ShearProgramme {
   std::vector<double> normal_loads;  // N
   double path = 0;                   // m
   double speed = 0;                  // m/s
+  double consolidation_hold = 0;     // s, under the normal load before shearing
   bool operator==(const ShearProgramme&) const = default;
+};
+
+// The loading plate's force servo (solver/include/ballast/dem/control/force_servo.h).
+struct Servo {
+  double gain = 0;                   // 1, share of the force error corrected per step
+  double integral_gain = 0;          // 1, per step, on the summed error
+  double max_speed = 0;              // m/s
+  bool operator==(const Servo&) const = default;
 };
 
 struct Simulation {
   double time_step_safety = 0;       // fraction of the Rayleigh step
   double loading_rate_scale = 0;     // simulated rates = experiment rates x this
   double density_scale = 1;          // YADE-style density scaling (1 = none)
+  double recording_interval = 0;     // s of experiment time between samples (divided by the rate scale)
+  double shear_ramp = 0;             // m, shear path over which the lower frame reaches its speed
+  Servo servo;
   bool operator==(const Simulation&) const = default;
 };
 

@@ -1,6 +1,7 @@
 // The `analyse` program end to end on recordings written to a temporary directory.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -24,8 +25,9 @@ class AnalysisCli : public ::testing::Test {
  protected:
   fs::path dir;
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("analyse_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    // The process id keeps concurrent runs from two build directories apart.
+    dir = fs::temp_directory_path() / ("analyse_cli_" + std::to_string(getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
   }

@@ -147,6 +147,7 @@ Manifest parse_manifest(const nlohmann::json& doc, const std::filesystem::path& 
   m.file = file;
   m.root_relative = doc.contains("root") ? r.string(doc, "", "root") : ".";
   m.root = (file.parent_path() / m.root_relative).lexically_normal();
+  if (m.root.has_parent_path() && m.root.filename().empty()) m.root = m.root.parent_path();  // "dir/" -> "dir"
 
   const auto& positions = r.member(doc, "", "sensor_positions");
   if (!positions.is_array() || positions.size() != 4) r.fail("/sensor_positions", "expected four [x, y] pairs in metres");

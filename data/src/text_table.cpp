@@ -266,11 +266,12 @@ TextTable parse_text_table(std::string_view bytes, const std::filesystem::path& 
   const std::vector<Line> lines = split_lines(decoded.utf8);
 
   std::vector<const Line*> content;  // neither blank nor comment
+  std::size_t comments = 0;
   for (const Line& l : lines) {
-    if (is_comment(l.text)) read_metadata(l.text, table.metadata);
+    if (is_comment(l.text)) read_metadata(l.text, table.metadata), ++comments;
     else if (!is_blank(l.text)) content.push_back(&l);
   }
-  if (content.empty()) throw ParseError(file, 1, 0, table.metadata.empty() ? "empty file" : "no table, only comments");
+  if (content.empty()) throw ParseError(file, 1, 0, comments == 0 ? "empty file" : "no table, only comments");
 
   std::vector<const Line*> sample(content.begin(), content.begin() + long(std::min<std::size_t>(content.size(), 200)));
   table.delimiter = sniff_delimiter(sample);

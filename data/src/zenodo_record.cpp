@@ -38,7 +38,8 @@ std::string md5_of(const nlohmann::json& entry, const std::string& where) {
 std::optional<std::uint64_t> size_of(const nlohmann::json& entry, const std::string& where) {
   const nlohmann::json* s = member(entry, "size", "filesize");
   if (!s || s->is_null()) return std::nullopt;
-  if (!s->is_number_unsigned()) throw DataError(where + ": size must be a non-negative integer");
+  if (!s->is_number_integer() || s->get<std::int64_t>() < 0)
+    throw DataError(where + ": size must be a non-negative integer");
   return s->get<std::uint64_t>();
 }
 

@@ -5,3 +5,6 @@ target_compile_definitions(ballast_data_testing PRIVATE BALLAST_SOURCE_DIR="${CM
 
 ballast_add_test(DataSurrogateTests SOURCES test_surrogate.cpp test_bundled_surrogate.cpp LIBS ballast_data_testing)
 ballast_add_test(DataFetcherTests SOURCES test_fetcher.cpp test_source.cpp LIBS ballast_data_testing)
+ballast_add_test(DataUnitTests
+  SOURCES test_md5.cpp test_text_table.cpp test_manifest.cpp test_parse_recording.cpp test_zenodo_record.cpp
+  LIBS ballast_data_testing)

@@ -4,7 +4,7 @@
 
 namespace ballast::dem {
 
-std::uint64_t PairTable::hash_of(const Key& k) {
+std::uint64_t PairTable::hash_of(const PairKey& k) {
   std::uint64_t h = std::bit_cast<std::uint64_t>(k.r0);
   h ^= (std::uint64_t{k.material1} << 40) ^ (std::uint64_t{k.material2} << 20);
   return h * 0x9E3779B97F4A7C15ull;
@@ -12,11 +12,11 @@ std::uint64_t PairTable::hash_of(const Key& k) {
 
 std::uint32_t PairTable::type(std::uint32_t material1, std::uint32_t material2, double r0,
                               std::span<const Material> materials, const CombineFn& combine) {
-  const Key key{material1, material2, r0};
+  const PairKey key{material1, material2, r0};
   const std::uint64_t h = hash_of(key);
   auto [begin, end] = index_.equal_range(h);
   for (auto it = begin; it != end; ++it) {
-    const Key& k = keys_[it->second];
+    const PairKey& k = keys_[it->second];
     if (k.material1 == material1 && k.material2 == material2 && k.r0 == r0) return it->second;
   }
   const auto id = static_cast<std::uint32_t>(keys_.size());

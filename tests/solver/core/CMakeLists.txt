@@ -1,2 +1,6 @@
 ballast_add_test(solver_core_law_test SOURCES law_registry_test.cpp hertz_mindlin_test.cpp
   LIBS ballast_solver)
+ballast_add_test(solver_core_body_test SOURCES rigid_shape_test.cpp free_rotation_test.cpp
+  LIBS ballast_solver)
+ballast_add_test(solver_core_impact_test SOURCES chung_ooi_test.cpp LIBS ballast_solver)
+ballast_add_test(solver_core_scene_test SOURCES determinism_test.cpp incline_test.cpp LIBS ballast_solver)

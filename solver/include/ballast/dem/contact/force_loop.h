@@ -21,6 +21,7 @@
 #include "ballast/dem/contact/wall_geometry.h"
 #include "ballast/dem/contact_law.h"
 #include "ballast/dem/model/spheres.h"
+#include "ballast/dem/parallel.h"
 
 namespace ballast::dem {
 
@@ -94,7 +95,7 @@ template <class Law>
 void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) const {
   const Spheres& s = ctx.spheres;
   const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= min_parallel_pairs)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const std::uint32_t i = pl.first[p], j = pl.second[p];
     ContactState& st = pl.state[p];
@@ -134,7 +135,7 @@ template <class Law>
 void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const {
   const Spheres& s = ctx.spheres;
   const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= min_parallel_pairs)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const PlacedWall& w = ctx.walls[pl.first[p]];
     const std::uint32_t k = pl.second[p];

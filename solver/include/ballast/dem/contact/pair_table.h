@@ -15,6 +15,11 @@ namespace ballast::dem {
 
 using CombineFn = std::function<PairConstants(const Material&, const Material&, double r0)>;
 
+struct PairKey {
+  std::uint32_t material1, material2;
+  double r0;  // m, equivalent radius
+};
+
 class PairTable {
  public:
   // Index of the constants for (material of body 1, material of body 2, r0); combined on first use.
@@ -23,15 +28,12 @@ class PairTable {
   // Combines every entry again (after a material changed).
   void recombine(std::span<const Material> materials, const CombineFn& combine);
   std::span<const PairConstants> constants() const { return constants_; }
+  std::span<const PairKey> keys() const { return keys_; }  // in index order
   void clear();
 
  private:
-  struct Key {
-    std::uint32_t material1, material2;
-    double r0;
-  };
-  static std::uint64_t hash_of(const Key& k);
-  std::vector<Key> keys_;
+  static std::uint64_t hash_of(const PairKey& k);
+  std::vector<PairKey> keys_;
   std::vector<PairConstants> constants_;
   std::unordered_multimap<std::uint64_t, std::uint32_t> index_;
 };

@@ -1,0 +1,51 @@
+#pragma once
+// Binned cells and a Verlet list with a skin. A rebuild lists every sphere pair closer than
+// R1 + R2 + skin (members of one clump excepted) and every sphere-wall pair with a gap below the
+// skin; it is needed only once a sphere or a wall group has moved more than half the skin since
+// the last build, because until then no pair outside the list can touch. The new lists carry over
+// the history of every pair that was already listed, so a rebuild never changes the physics.
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "ballast/dem/contact/pair_list.h"
+#include "ballast/dem/contact/wall_geometry.h"
+#include "ballast/dem/model/spheres.h"
+#include "ballast/dem/model/walls.h"
+
+namespace ballast::dem {
+
+// The pair-constant index for a new pair: (sphere, sphere) or (wall, sphere).
+using PairTypeFn = std::function<std::uint32_t(std::uint32_t first, std::uint32_t second)>;
+
+// Where everything stood at the last build; a snapshot stores it so that a restart rebuilds
+// exactly when the uninterrupted run would.
+struct NeighbourReference {
+  std::vector<Vec3> sphere_position;
+  std::vector<Vec3> group_displacement;
+};
+
+struct NeighbourLists {
+  PairList spheres;
+  PairList walls;
+  Incidence incidence;
+  NeighbourReference reference;
+  std::uint64_t builds = 0;
+};
+
+// Largest displacement of a sphere and of a wall group since the last build.
+double largest_sphere_displacement(const Spheres& spheres, const NeighbourReference& ref);
+double largest_group_displacement(std::span<const WallGroup> groups, const NeighbourReference& ref);
+
+bool lists_stale(const Spheres& spheres, std::span<const WallGroup> groups, const NeighbourLists& lists,
+                 double skin);
+
+void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
+                   std::span<const WallGroup> groups, double skin, const PairTypeFn& sphere_type,
+                   const PairTypeFn& wall_type, NeighbourLists& lists);
+
+// The incidence of pairs on spheres from lists that are sorted as PairList requires.
+Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t sphere_count);
+
+}  // namespace ballast::dem

@@ -1,0 +1,49 @@
+#pragma once
+// Samples a running test into the results schema's channels (common/include/ballast/recording.h):
+//   time [s] simulated; normal_force [N] on the plate; vertical_path [m] = the plate's descent since
+//   recording began (positive = settlement, so dilation in the shear test is negative);
+//   yielding_ratio, sliding_ratio [1], mean_contact_force [N] (the engine's contact statistics);
+//   porosity [1] = 1 - solid volume / (box area x plate height); inertial_number [1]
+//   (inertial_number.h) from the mean speeds since the previous sample;
+//   shear tests add shear_path [m] = the lower frame's travel and shear_force [N] = the horizontal
+//   force of the specimen on the fixed upper frame and the plate.
+// Its state goes into checkpoints so that a resumed run records exactly what an uninterrupted one does.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ballast/dem/protocols/test_rig.h"
+#include "ballast/dem/simulation.h"
+#include "ballast/recording.h"
+
+namespace ballast::dem {
+
+class Recorder {
+ public:
+  Recorder() = default;
+  // Starts recording from the current state (the zero of the paths).
+  Recorder(const Simulation& sim, const Rig& rig, bool shear);
+
+  void sample(const Simulation& sim, const Rig& rig);
+  std::size_t samples() const { return time_.size(); }
+  const std::vector<double>& normal_force() const { return normal_force_; }
+  const std::vector<double>& inertial_number() const { return inertial_number_; }
+
+  // The channels, with units from the schema; meta is the caller's.
+  Recording recording() const;
+
+  nlohmann::json save() const;
+  static Recorder load(const nlohmann::json& j);
+
+ private:
+  template <class Self, class Fn>
+  static void for_each_channel(Self& r, Fn fn);
+
+  bool shear_ = false;
+  double plate_zero_ = 0, lower_zero_ = 0;      // m, group displacements when recording began
+  double last_time_ = 0, last_plate_ = 0, last_lower_ = 0;
+  std::vector<double> time_, normal_force_, vertical_path_, shear_path_, shear_force_, yielding_ratio_,
+      sliding_ratio_, mean_contact_force_, porosity_, inertial_number_;
+};
+
+}  // namespace ballast::dem

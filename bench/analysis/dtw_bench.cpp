@@ -58,13 +58,14 @@ BENCHMARK(exact_distance)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
 BENCHMARK(band_path)->Args({2000, 10})->Args({2000, 1})->Args({20000, 10})->Args({20000, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(fast_path)->Args({2000, 1})->Args({2000, 10})->Args({20000, 1})->Args({20000, 10})->Unit(benchmark::kMillisecond);
 
-// Collects each run's time per iteration so that the table can compare them.
+// Collects each run's CPU time per iteration so that the table can compare them: on a shared
+// machine the CPU time of this single-threaded code is its time on one core, without preemption.
 class Collector : public benchmark::ConsoleReporter {
  public:
   std::map<std::string, double> ms;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration) ms[r.benchmark_name()] = r.GetAdjustedRealTime();
+      if (r.run_type == Run::RT_Iteration) ms[r.benchmark_name()] = r.GetAdjustedCPUTime();
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
   for (const int n : {2000, 20000}) {
     const std::string suffix = std::string("/").append(std::to_string(n));
     const double base = lookup(collector, "exact_path" + suffix);
-    std::printf("\n%d x %d samples            time [ms]   ratio to exact with path\n", n, n);
+    std::printf("\n%d x %d samples        CPU time [ms]   ratio to exact with path\n", n, n);
     const std::pair<const char*, std::string> rows[] = {
         {"exact, with path", "exact_path" + suffix},
         {"exact, distance only", "exact_distance" + suffix},

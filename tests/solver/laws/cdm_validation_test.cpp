@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <limits>
 
 #include "ballast/dem/law_registry.h"
@@ -49,6 +50,18 @@ TEST(CdmValidation, TablesOneParametersAreAccepted) {
   EXPECT_EQ(refusal(calcite(), calcite()), "");
   EXPECT_EQ(refusal(steel(), calcite()), "");
   EXPECT_EQ(refusal(calcite(), steel()), "");
+}
+
+TEST(CdmValidation, PaperConfigurationPairsAreAccepted) {
+  // config/paper.json: each CDM ballast against itself and against the box
+  const Study study = load_study(std::filesystem::path(BALLAST_SOURCE_DIR) / "config/paper.json");
+  const Material& box = study.material(study.box_material);
+  for (const char* name : {"calcite", "kieselkalk"}) {
+    const Material& m = study.material(name);
+    EXPECT_EQ(refusal(m, m), "") << name;
+    EXPECT_EQ(refusal(box, m), "") << name;
+    EXPECT_EQ(ConicalDamage::combine(m, m, 3.5e-3, {}).beta, m.beta.value());
+  }
 }
 
 TEST(CdmValidation, BetaOutsideTheConeAngleRange) {

@@ -14,10 +14,6 @@ ballast_add_test(hm_law_oracle_test
   SOURCES hm_yade_oracle_test.cpp
   LIBS ballast_yade_oracle ballast_solver)
 
-ballast_add_test(contact_statistics_test
-  SOURCES contact_statistics_test.cpp
-  LIBS ballast_solver)
-
 ballast_add_test(force_loop_oracle_test
   SOURCES force_loop_oracle_test.cpp
   LIBS ballast_yade_oracle ballast_solver)

@@ -12,7 +12,7 @@ namespace ballast::data {
 
 namespace {
 
-enum class Phase { idle, ramp, hold };
+enum class Phase { idle, ramp, hold, unload };
 
 struct Segment {
   Phase phase;
@@ -45,7 +45,7 @@ std::vector<Segment> operator_programme(const CompressionProgramme& p, const Com
     }
     const bool last = cycle + 1 == p.cycles;
     const double between = last ? 0.0 : std::max(0.0, p.unload_level + rng.normal(0, 0.2 * k.level_deviation));
-    s.push_back({Phase::ramp, (force - between) / rng.uniform(k.unloading_rate[0], k.unloading_rate[1]), force, between});
+    s.push_back({Phase::unload, (force - between) / rng.uniform(k.unloading_rate[0], k.unloading_rate[1]), force, between});
     s.push_back({Phase::hold, last ? rng.uniform(10, 30) : k.unload_hold + rng.uniform(-10, 10), between, between});
     force = between;
   }
@@ -75,10 +75,14 @@ SensorSeries simulate_compression(const CompressionPlan& plan, const Compression
   const std::vector<Segment> segments = operator_programme(programme, plan, k, rng);
   const double top = programme.levels.back();
   PathModel model{plan.stiffness, top, k.flattening_start * top, k.flattening_gain};
-  // Unloading gives back all but the hysteretic share of the settlement of a nominal cycle.
+  // Until the first unloading: a nominal cycle's elastic share, for the small recoveries in holds.
   const double hysteretic = plan.settlement * (1.0 - k.top_creep_share);
-  const double span = top - programme.unload_level;
-  model.unload_compliance = (model.loading_path(programme.unload_level, top) - hysteretic) / span;
+  model.unload_compliance =
+      (model.loading_path(programme.unload_level, top) - hysteretic) / (top - programme.unload_level);
+  // Each unloading ends where the next loading branch runs `settlement` to the right of this one:
+  // measured at a reference force inside B's window, whatever the manual levels were.
+  const double reference_force = programme.levels[programme.levels.size() / 2];
+  double path_at_reference = std::nan("");
   const double initial_force = k.initial_path_force * programme.levels.front();
   const double initial_instant = plan.initial_path * (1.0 - k.initial_path_creep);
 
@@ -104,9 +108,16 @@ SensorSeries simulate_compression(const CompressionPlan& plan, const Compression
       record();
       const double x0 = double(i) / double(steps), x1 = double(i + 1) / double(steps);
       const double f0 = force;
-      const double f1 = seg.phase == Phase::ramp ? seg.from + (seg.to - seg.from) * ease(x1)
+      const double f1 = seg.phase == Phase::ramp || seg.phase == Phase::unload ? seg.from + (seg.to - seg.from) * ease(x1)
                         : seg.phase == Phase::hold ? seg.from + (seg.to - seg.from) * (1 - std::exp(-5 * x1))
                                                    : 0.0;
+      if (seg.phase == Phase::unload && i == 0 && !std::isnan(path_at_reference) && seg.from > seg.to) {
+        const double end = path_at_reference - model.loading_path(seg.to, reference_force) + plan.settlement;
+        if (path > end) model.unload_compliance = (path - end) / (seg.from - seg.to);
+        path_at_reference = std::nan("");
+      }
+      if (f1 > f0 && f0 < reference_force && f1 >= reference_force && std::isnan(path_at_reference))
+        path_at_reference = path + model.loading_path(f0, reference_force);
       path += f1 > f0 ? model.loading_path(f0, f1) : model.unload_compliance * (f1 - f0);
       if (f1 > peak_force) {
         // The initial path: stones re-orient and break under the first, smallest loads.

@@ -8,3 +8,8 @@ ballast_add_test(DataFetcherTests SOURCES test_fetcher.cpp test_source.cpp LIBS 
 ballast_add_test(DataUnitTests
   SOURCES test_md5.cpp test_text_table.cpp test_manifest.cpp test_parse_recording.cpp test_zenodo_record.cpp
   LIBS ballast_data_testing)
+# Acceptance: the surrogate through the project's own post-processing. analysis/ is added after
+# data/, so test for its directory; the target name resolves at generate time.
+if(EXISTS ${CMAKE_SOURCE_DIR}/analysis/CMakeLists.txt)
+  ballast_add_test(DataSurrogateAnalysedTests SOURCES test_surrogate_analysed.cpp LIBS ballast_data_testing ballast_analysis)
+endif()

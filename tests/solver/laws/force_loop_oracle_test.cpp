@@ -80,8 +80,10 @@ void expect_pass_equals_yade(const std::string& name, const nlohmann::json& opti
     else
       loop->wall_pairs(ctx, s.pairs);
     const ContactState& st = s.pairs.state[0];
-    ASSERT_EQ(in_contact(st), y.real);
-    if (!y.real) continue;
+    // Non-fatal, so that one step of disagreement on whether the pair touches does not hide
+    // how the rest of the history compares.
+    EXPECT_EQ(in_contact(st), y.real);
+    if (!y.real || !in_contact(st)) continue;
     ASSERT_TRUE(close(s.pairs.normal_force[0], y.normal_force.norm(), p.force));
     // the pass stores YADE's f, the force on body 1: -(Fn n + Fs)
     ASSERT_TRUE(close(s.pairs.force[0], -(y.normal_force + y.shear_force), p.force));

@@ -50,9 +50,9 @@ ShearComparison compare_shear(const ShearCurve& experiment, const ShearCurve& si
   for (std::size_t q = 0; q < experiment.shear_path.size(); ++q) {
     const double x = experiment.shear_path[q];
     if (x < x_start || x > x_end) continue;
-    std::size_t k_force = k;
-    v_sim.push_back(interpolate(simulation.shear_path, simulation.dilation, x, k));
-    f_sim.push_back(interpolate(simulation.shear_path, simulation.shear_force, x, k_force));
+    std::size_t k_dilation = k;  // both channels share the abscissa, so the same bracket
+    v_sim.push_back(interpolate(simulation.shear_path, simulation.dilation, x, k_dilation));
+    f_sim.push_back(interpolate(simulation.shear_path, simulation.shear_force, x, k));
     v_exp.push_back(experiment.dilation[q]);
     f_exp.push_back(experiment.shear_force[q]);
   }

@@ -221,6 +221,27 @@ TEST(FlowEndToEnd, KilledRunnerLeavesNothingTakenAsUpToDate) {
   EXPECT_FALSE(s.exists(".flowtmp.b.txt"));
 }
 
+TEST(FlowEndToEnd, CtrlCStopsTheJobsAndLeavesAConsistentState) {
+  Sandbox s;
+  s.write("Flowfile", kPaused);
+  s.write("pause", "");
+  pid_t runner = s.spawn("", "interrupted");
+  ASSERT_TRUE(s.wait_for("started", 20)) << s.read(".interrupted_err");
+  pid_t job = static_cast<pid_t>(std::stol(s.read("job.pid")));
+  ::kill(runner, SIGINT);
+  int status = 0;
+  ::waitpid(runner, &status, 0);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << s.read(".interrupted_err");
+  EXPECT_TRUE(gone_within(job, 1.0)) << "the runner waited for its jobs to stop";
+  EXPECT_FALSE(s.exists("b.txt"));
+  EXPECT_FALSE(s.exists(".flowtmp.b.txt"));
+  std::filesystem::remove(s.dir() / "pause");
+  FlowRun dry = s.flow("-n");
+  EXPECT_EQ(job_lines(dry.out), Keys{"b"}) << dry.out;
+  ASSERT_EQ(s.flow("").rc, 0);
+  EXPECT_EQ(s.read("b.txt"), "begin\nend\n");
+}
+
 TEST(FlowEndToEnd, SecondRunnerIsRefusedAndAStaleLockIsCleared) {
   Sandbox s;
   s.write("Flowfile", kPaused);

@@ -13,3 +13,7 @@ ballast_add_test(DataUnitTests
 if(EXISTS ${CMAKE_SOURCE_DIR}/analysis/CMakeLists.txt)
   ballast_add_test(DataSurrogateAnalysedTests SOURCES test_surrogate_analysed.cpp LIBS ballast_data_testing ballast_analysis)
 endif()
+ballast_add_test(DataCliTests SOURCES test_cli.cpp LIBS ballast_common)
+target_compile_definitions(DataCliTests PRIVATE MAKE_SURROGATE="$<TARGET_FILE:make-surrogate>"
+  PARSE_RECORDINGS="$<TARGET_FILE:parse-recordings>" ZENODO_FETCH="$<TARGET_FILE:zenodo-fetch>")
+add_dependencies(DataCliTests make-surrogate parse-recordings zenodo-fetch)

@@ -17,3 +17,7 @@ ballast_add_test(hm_law_oracle_test
 ballast_add_test(force_loop_oracle_test
   SOURCES force_loop_oracle_test.cpp
   LIBS ballast_yade_oracle ballast_solver)
+
+ballast_add_test(engine_oracle_test
+  SOURCES engine_oracle_test.cpp
+  LIBS ballast_yade_oracle ballast_solver)

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -15,7 +16,7 @@ namespace {
 
 struct CompressionCommand {
   std::vector<std::string> files;
-  std::string median_out, metrics_out, reference = "medoid";
+  std::string median_out, metrics_out, aligned_dir, reference = "medoid";
   bool skip_influence = false;
   AlignmentFlags alignment;
   WindowFlags windows;
@@ -68,7 +69,22 @@ struct CompressionCommand {
     const nlohmann::json parameters = {{"analysis", "time-shifted median"}, {"inputs", in.files},
                                        {"reference", in.files[ref]}, {"alignment", to_json(options)}};
     if (!median_out.empty()) write_hdf5(to_recording(median, in.recordings, parameters), median_out);
+    if (!aligned_dir.empty()) write_aligned(median, in, parameters);
     if (!metrics_out.empty()) write_json(metrics_out, doc);
+  }
+
+  // Each test carried onto the reference's time (Fig. 5a, steps 1 and 2): aligned_<k>.h5, k = input index.
+  void write_aligned(const TimeShiftedMedian& median, const Inputs& in, const nlohmann::json& parameters) const {
+    for (std::size_t k = 0; k < median.aligned.size(); ++k) {
+      Recording r;
+      r.meta = in.recordings[k].meta;
+      r.meta.parameters = parameters;
+      r.meta.parameters["aligned_input"] = in.files[k];
+      r.set(channel::time, "s", median.time);
+      r.set(channel::normal_force, "N", median.aligned[k].force);
+      r.set(channel::vertical_path, "m", median.aligned[k].path);
+      write_hdf5(r, std::filesystem::path(aligned_dir) / ("aligned_" + std::to_string(k) + ".h5"));
+    }
   }
 
   // The median's metrics with every test as reference in turn, and their spread.
@@ -110,6 +126,8 @@ void add_compression_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("compression", "time-shifted median and B, settlement, initial path");
   sub->add_option("inputs", cmd->files, "compression recordings (.h5) of one ballast")->required()->check(CLI::ExistingFile);
   sub->add_option("--median", cmd->median_out, "median recording to write (.h5)");
+  sub->add_option("--aligned-dir", cmd->aligned_dir,
+                  "folder for each test carried onto the reference's time (aligned_<k>.h5), as in Fig. 5a");
   sub->add_option("--metrics", cmd->metrics_out, "metrics to write (.json)");
   sub->add_option("--reference", cmd->reference, "reference test: 'medoid' or an input index (0-based)")
       ->capture_default_str();

@@ -201,6 +201,7 @@ Simulation parse_simulation(ObjectReader r) {
   if (!(s.servo.integral_gain >= 0 && s.servo.integral_gain < s.servo.gain))
     servo.fail("integral_gain", "must lie in [0, gain)");
   s.servo.max_speed = servo.positive("max_speed", "velocity");
+  s.servo.max_inertial_number = servo.positive("max_inertial_number", "dimensionless");
   servo.finish();
   r.finish();
   return s;

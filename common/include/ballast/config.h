@@ -87,6 +87,7 @@ struct Servo {
   double gain = 0;                   // 1, share of the force error corrected per step
   double integral_gain = 0;          // 1, per step, on the summed error
   double max_speed = 0;              // m/s
+  double max_inertial_number = 0;    // 1, the plate's speed is capped where the specimen's I reaches it
   bool operator==(const Servo&) const = default;
 };
 

@@ -1,0 +1,114 @@
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "ballast/dem/mechanisms/mechanism.h"
+
+namespace ballast::dem {
+namespace {
+
+// A function-local map: registrations run from other files' static initialisers.
+std::map<std::string, std::unique_ptr<Mechanism>>& catalogue() {
+  static std::map<std::string, std::unique_ptr<Mechanism>> known;
+  return known;
+}
+
+std::string known_names() {
+  std::string names;
+  for (const auto& [name, m] : catalogue()) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
+
+// The configuration loader knows no compliance; the frame's is given in m/N, um/kN or mm/kN.
+double parse_parameter(const nlohmann::json& value, const std::string& dimension, const std::string& where) {
+  if (dimension != "compliance" || !value.is_string()) return parse_quantity(value, dimension, where);
+  std::istringstream in(value.get<std::string>());
+  double number = 0;
+  std::string unit;
+  in >> number >> unit;
+  const std::map<std::string, double> units = {{"m/N", 1.0}, {"um/kN", 1e-9}, {"mm/kN", 1e-6}};
+  const auto found = units.find(unit);
+  if (!in.eof() || in.fail() || found == units.end())
+    throw ConfigError(where + ": expected a number with a unit of compliance (m/N, um/kN, mm/kN), got '" +
+                      value.get<std::string>() + "'");
+  return number * found->second;
+}
+
+}  // namespace
+
+nlohmann::json ModelVariant::to_json() const {
+  nlohmann::json m = {{"name", ballast.name},         {"young", ballast.young},     {"poisson", ballast.poisson},
+                      {"friction", ballast.friction}, {"density", ballast.density}, {"c1", ballast.c1},
+                      {"c2", ballast.c2}};
+  if (ballast.sigma_max) m["sigma_max"] = *ballast.sigma_max;
+  if (ballast.beta) m["beta"] = *ballast.beta;
+  return {{"ballast", m}, {"law", law}, {"law_options", law_options}, {"frame_compliance", frame_compliance}};
+}
+
+bool register_mechanism(std::unique_ptr<Mechanism> m) {
+  const std::string name = m->name();
+  if (!catalogue().emplace(name, std::move(m)).second)
+    throw std::logic_error("mechanism '" + name + "' is registered twice");
+  return true;
+}
+
+const Mechanism& find_mechanism(const std::string& name) {
+  const auto found = catalogue().find(name);
+  if (found == catalogue().end())
+    throw ConfigError("unknown mechanism '" + name + "' (known: " + known_names() + ")");
+  return *found->second;
+}
+
+std::vector<const Mechanism*> registered_mechanisms() {
+  std::vector<const Mechanism*> all;
+  for (const auto& [name, m] : catalogue()) all.push_back(m.get());
+  return all;
+}
+
+std::vector<double> typical_values(const Mechanism& m, const ModelVariant& v) {
+  std::vector<double> values;
+  for (const MechanismParameter& p : m.parameters(v)) values.push_back(p.typical);
+  return values;
+}
+
+void check_range(const std::string& mechanism, const MechanismParameter& p, double value) {
+  if (value >= p.lo && value <= p.hi) return;
+  std::ostringstream msg;
+  msg << "mechanism '" << mechanism << "': " << p.name << " = " << value << " is outside [" << p.lo << ", " << p.hi
+      << "]";
+  throw ConfigError(msg.str());
+}
+
+void apply_mechanisms(ModelVariant& v, const nlohmann::json& block, const std::string& where) {
+  if (!block.is_object()) throw ConfigError(where + ": expected an object of mechanisms");
+  for (const auto& [name, settings] : block.items()) {
+    const std::string at = where + "." + name;
+    const Mechanism* m = nullptr;
+    try {
+      m = &find_mechanism(name);
+    } catch (const ConfigError& e) {
+      throw ConfigError(at + ": " + e.what());
+    }
+    if (!settings.is_object()) throw ConfigError(at + ": expected an object of parameters");
+    const std::vector<MechanismParameter> params = m->parameters(v);
+    std::vector<double> values;
+    for (const MechanismParameter& p : params)
+      values.push_back(settings.contains(p.name) ? parse_parameter(settings.at(p.name), p.dimension, at + "." + p.name)
+                                                 : p.typical);
+    for (const auto& [key, value] : settings.items()) {
+      const bool known = std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.name == key; });
+      if (!known && key.rfind('_', 0) != 0) {
+        std::string names;
+        for (const auto& p : params) names += (names.empty() ? "" : ", ") + p.name;
+        throw ConfigError(at + "." + key + ": unknown parameter (known: " + names + ")");
+      }
+    }
+    try {
+      m->apply(v, values);
+    } catch (const ConfigError& e) {
+      throw ConfigError(at + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace ballast::dem

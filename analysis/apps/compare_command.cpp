@@ -15,21 +15,44 @@ namespace {
 
 constexpr double deg = 180 / std::numbers::pi;
 
+// A reduced-scale simulation compared with full-scale recordings: forces scale with the box area,
+// vertical and horizontal paths with the box's height and length (a smoke test, not similarity).
+struct SimulationScale {
+  double force = 1, vertical = 1, horizontal = 1;
+  Recording apply(Recording r) const {
+    const auto scaled = [&](const char* name, double factor) {
+      if (!r.has(name)) return;
+      std::vector<double> v = r.values(name);
+      for (double& x : v) x *= factor;
+      r.set(name, r.channel(name).unit, std::move(v));
+    };
+    scaled(channel::normal_force, force);
+    scaled(channel::shear_force, force);
+    scaled(channel::vertical_path, vertical);
+    scaled(channel::shear_path, horizontal);
+    r.meta.normal_load *= force;
+    return r;
+  }
+};
+
 struct CompareCommand {
   std::string experiment, simulation, metrics_out;
   AlignmentFlags alignment;
   WindowFlags windows;
+  SimulationScale scale;
 
   void run() const {
     const Inputs in = read_all({experiment, simulation});
     const Recording& e = in.recordings[0];
-    const Recording& s = in.recordings[1];
+    const Recording s = scale.apply(in.recordings[1]);
     if (e.meta.test_kind != s.meta.test_kind)
       throw AnalysisError(simulation + ": test_kind '" + to_string(s.meta.test_kind) + "' differs from " + experiment +
                           "'s '" + to_string(e.meta.test_kind) + "'");
     nlohmann::json doc = {{"analysis", "comparison"},  {"code_version", code_version()},
                           {"experiment", experiment},   {"simulation", simulation},
-                          {"ballast", e.meta.ballast},  {"test_kind", to_string(e.meta.test_kind)}};
+                          {"ballast", e.meta.ballast},  {"test_kind", to_string(e.meta.test_kind)},
+                          {"simulation_scale",
+                           {{"force", scale.force}, {"vertical", scale.vertical}, {"horizontal", scale.horizontal}}}};
     if (e.meta.test_kind == TestKind::compression) {
       const TimeShiftOptions options = alignment.resolve();
       const CompressionSettings settings = windows.compression();
@@ -70,6 +93,15 @@ void add_compare_command(CLI::App& app) {
   cmd->windows.add_compression_to(*sub);
   cmd->windows.add_shear_to(*sub);
   cmd->windows.add_study_to(*sub);
+  sub->add_option("--scale-force", cmd->scale.force, "multiply the simulation's forces (reduced box: area ratio)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--scale-vertical", cmd->scale.vertical, "multiply the simulation's vertical path (height ratio)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--scale-horizontal", cmd->scale.horizontal, "multiply the simulation's shear path (length ratio)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   sub->callback([cmd] { cmd->run(); });
 }
 

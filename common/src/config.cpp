@@ -344,6 +344,12 @@ Study parse_study(const nlohmann::json& doc, const std::string& source, const st
   if (s.simulation.shear_ramp >= s.shear.path)
     throw ConfigError(source + ": /simulation/shear_ramp: must be shorter than /shear/path");
   s.recordings = parse_recordings(r.object("recordings"));
+  {
+    ObjectReader c = r.object("comparison");
+    s.comparison = {c.positive("force_scale", "dimensionless"), c.positive("vertical_scale", "dimensionless"),
+                    c.positive("horizontal_scale", "dimensionless")};
+    c.finish();
+  }
   s.repeats = static_cast<int>(r.integer("repeats", 1));
   r.finish();
   s.resolved = std::move(resolved);

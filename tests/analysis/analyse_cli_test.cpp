@@ -131,6 +131,38 @@ TEST_F(AnalysisCli, CompareGivesEquation1) {
   EXPECT_NEAR(json("c.json")["errors"]["eps_rel_vertical_path"].get<double>(), 0.1, 1e-9);
 }
 
+TEST_F(AnalysisCli, CompareScalesAReducedBoxSimulation) {
+  // A "simulation" that is the measured shear test with forces / 6.25, shear path / 2.5 and vertical
+  // path / 2: scaled back by those factors it is the measurement itself, so both errors are 0 and
+  // psi, phi equal the measured 20 and 55 deg (analytic, see shear()).
+  const std::string e = shear("e.h5", 0);
+  Recording sim = read_hdf5(e);
+  const auto divide = [&](const char* name, double f) {
+    std::vector<double> v = sim.values(name);
+    for (double& x : v) x /= f;
+    sim.set(name, sim.channel(name).unit, v);
+  };
+  divide(channel::shear_force, 6.25);
+  divide(channel::shear_path, 2.5);
+  divide(channel::vertical_path, 2.0);
+  sim.meta.normal_load /= 6.25;
+  write_hdf5(sim, dir / "s.h5");
+  ASSERT_EQ(run("compare --experiment " + e + " --simulation " + (dir / "s.h5").string() +
+                " --scale-force 6.25 --scale-horizontal 2.5 --scale-vertical 2 --metrics " + (dir / "c.json").string()),
+            0)
+      << stderr_text();
+  const nlohmann::json c = json("c.json");
+  EXPECT_NEAR(c["errors"]["eps_rel_dilation"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(c["errors"]["eps_rel_shear_force"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(c["simulation_metrics"]["psi_deg"].get<double>(), 20.0, 1e-6);
+  EXPECT_NEAR(c["simulation_metrics"]["phi_deg"].get<double>(), 55.0, 1e-6);
+  // Unscaled, the simulation ends at 12 mm, before the 15-25 mm window: a clear error, not a number.
+  EXPECT_EQ(run("compare --experiment " + e + " --simulation " + (dir / "s.h5").string() + " --metrics " +
+                (dir / "u.json").string()),
+            1);
+  EXPECT_FALSE(fs::exists(dir / "u.json"));
+}
+
 TEST_F(AnalysisCli, BadInputFailsClearlyAndWritesNothing) {
   const std::string a = compression("a.h5", 0), k = compression("k.h5", 1, "kieselkalk");
   const std::string out = (dir / "m.json").string();

@@ -79,6 +79,11 @@ TEST(Config, QuickProfileIsAMergePatch) {
   // Keys the patch leaves alone keep the base value.
   EXPECT_EQ(quick.material("calcite"), full.material("calcite"));
   EXPECT_DOUBLE_EQ(quick.specimen.precompaction_speed, 0.05);
+  // Quick's box is 120/300 of the paper's length and 100/200 of its height.
+  EXPECT_DOUBLE_EQ(full.comparison.force, 1);
+  EXPECT_DOUBLE_EQ(quick.comparison.force, (0.3 * 0.3) / (quick.specimen.box.length * quick.specimen.box.width));
+  EXPECT_DOUBLE_EQ(quick.comparison.vertical, full.specimen.box.height / quick.specimen.box.height);
+  EXPECT_DOUBLE_EQ(quick.comparison.horizontal, full.specimen.box.length / quick.specimen.box.length);
 }
 
 TEST(Config, UnknownProfileNamesTheChoices) {

@@ -120,6 +120,14 @@ struct Model {
   bool operator==(const Model&) const = default;
 };
 
+// How a reduced-box profile's simulations are scaled before they are compared with full-scale
+// recordings: forces by the area ratio, vertical paths by the height ratio, shear paths by the length
+// ratio. All 1 at the paper's scale.
+struct ComparisonScale {
+  double force = 1, vertical = 1, horizontal = 1;
+  bool operator==(const ComparisonScale&) const = default;
+};
+
 struct Study {
   std::filesystem::path file;
   std::string profile;
@@ -133,6 +141,7 @@ struct Study {
   ShearProgramme shear;
   Simulation simulation;
   RecordingsSource recordings;
+  ComparisonScale comparison;
   int repeats = 0;
   nlohmann::json resolved;                     // the base with the profile applied, units as written
 

@@ -36,7 +36,7 @@ struct SimulationScale {
 };
 
 struct CompareCommand {
-  std::string experiment, simulation, metrics_out;
+  std::string experiment, simulation, metrics_out, scaled_out;
   AlignmentFlags alignment;
   WindowFlags windows;
   SimulationScale scale;
@@ -77,6 +77,7 @@ struct CompareCommand {
       doc["experiment_metrics"] = angles(se, ve, e, experiment);
       doc["simulation_metrics"] = angles(ss, vs, s, simulation);
     }
+    if (!scaled_out.empty()) write_hdf5(s, scaled_out);
     write_json(metrics_out, doc);
   }
 };
@@ -89,6 +90,7 @@ void add_compare_command(CLI::App& app) {
   sub->add_option("--experiment", cmd->experiment, "measured (median) recording (.h5)")->required()->check(CLI::ExistingFile);
   sub->add_option("--simulation", cmd->simulation, "simulated (median) recording (.h5)")->required()->check(CLI::ExistingFile);
   sub->add_option("--metrics", cmd->metrics_out, "comparison to write (.json)")->required();
+  sub->add_option("--scaled-simulation", cmd->scaled_out, "the simulation as compared, after --scale-* (.h5)");
   cmd->alignment.add_to(*sub);
   cmd->windows.add_compression_to(*sub);
   cmd->windows.add_shear_to(*sub);

@@ -7,3 +7,4 @@ ballast_add_test(flow_unit_test
 ballast_add_test(flow_e2e_test SOURCES e2e_test.cpp flow_process.cpp LIBS ballast_flow TIMEOUT 120)
 target_compile_definitions(flow_e2e_test PRIVATE FLOW_EXE="$<TARGET_FILE:flow>")
 add_dependencies(flow_e2e_test flow)
+add_subdirectory(slurm)

@@ -66,9 +66,13 @@ struct ConicalDamage {
     out.ks = 8.0 * c.g_star * contact_radius;
 
     Vec3 shear = rotate_into_new_frame(s.shear_force, in) - out.ks * in.shear_increment;
-    const double mean_pressure =
-        out.normal_force > 0 ? out.normal_force / (std::numbers::pi * s.radius * elastic) : 0.0;
-    s.mu = stress_dependent_friction(c.mu0, c.c1, c.c2, mean_pressure);
+    if (c.c1 == 0) {
+      s.mu = c.mu0;  // what the formula gives, without its two divisions
+    } else {
+      const double mean_pressure =
+          out.normal_force > 0 ? out.normal_force / (std::numbers::pi * s.radius * elastic) : 0.0;
+      s.mu = stress_dependent_friction(c.mu0, c.c1, c.c2, mean_pressure);
+    }
     const double cap = out.normal_force * s.mu;
     s.sliding = shear.squaredNorm() > cap * cap;
     if (s.sliding) shear *= cap / shear.norm();

@@ -19,9 +19,12 @@ std::string known_names() {
   return names;
 }
 
-// The configuration loader knows no compliance; the frame's is given in m/N, um/kN or mm/kN.
+}  // namespace
+
 double parse_parameter(const nlohmann::json& value, const std::string& dimension, const std::string& where) {
-  if (dimension != "compliance" || !value.is_string()) return parse_quantity(value, dimension, where);
+  if (dimension != "compliance") return parse_quantity(value, dimension, where);
+  if (value.is_number()) return value.get<double>();
+  if (!value.is_string()) throw ConfigError(where + ": expected a number or a string with a unit of compliance");
   std::istringstream in(value.get<std::string>());
   double number = 0;
   std::string unit;
@@ -33,8 +36,6 @@ double parse_parameter(const nlohmann::json& value, const std::string& dimension
                       value.get<std::string>() + "'");
   return number * found->second;
 }
-
-}  // namespace
 
 nlohmann::json ModelVariant::to_json() const {
   nlohmann::json m = {{"name", ballast.name},         {"young", ballast.young},     {"poisson", ballast.poisson},

@@ -65,6 +65,10 @@ std::vector<double> typical_values(const Mechanism& m, const ModelVariant& v);
 // ConfigError naming `where` and the key for an unknown mechanism or parameter or a bad value.
 void apply_mechanisms(ModelVariant& v, const nlohmann::json& block, const std::string& where);
 
+// A parameter's value: SI numbers as they are, strings with a unit through parse_quantity, or for
+// the "compliance" dimension (which the configuration loader lacks) in m/N, um/kN or mm/kN.
+double parse_parameter(const nlohmann::json& value, const std::string& dimension, const std::string& where);
+
 // Checks a value against its range; `mechanism` and the parameter's name go into the message.
 void check_range(const std::string& mechanism, const MechanismParameter& p, double value);
 

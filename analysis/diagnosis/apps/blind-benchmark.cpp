@@ -1,0 +1,74 @@
+// The blind benchmark of the discrepancy diagnosis (issue 11): one concealed case per mechanism
+// plus a null case, each generated, diagnosed blind and scored.
+#include <cstdio>
+#include <fstream>
+
+#include <CLI/CLI.hpp>
+
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "ballast/atomic_file.h"
+
+using namespace ballast;
+using namespace ballast::analysis::diagnosis;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Blind benchmark of the discrepancy diagnosis: plant each mechanism (and nothing) in concealed "
+               "recordings, diagnose them blind, score against the hidden truth."};
+  std::string config = "config/paper.json", profile = "quick", patch_file, model = "calcite", work = "results/blind";
+  std::string cases_file, tests = "compression", report;
+  std::vector<std::uint64_t> seeds = {1, 2, 3}, plant_seeds = {101, 102, 103};
+  app.add_option("--config", config, "study configuration")->capture_default_str();
+  app.add_option("--profile", profile, "profile of the study")->capture_default_str();
+  app.add_option("--patch", patch_file, "JSON merge patch over the profile (e.g. analysis/diagnosis/tiny-profile.json)");
+  app.add_option("--model", model, "the study's model the diagnosis starts from")->capture_default_str();
+  app.add_option("--cases", cases_file,
+                 "JSON {\"cases\": [{\"name\", \"mechanism\", \"parameters\"}], \"steps\": {...}, "
+                 "\"mechanisms\": [...]}, e.g. analysis/diagnosis/blind-cases.json")
+      ->required();
+  app.add_option("--tests", tests, "compression | all (compression and shear at every normal load)")->capture_default_str();
+  app.add_option("--seeds", seeds, "specimen seeds of the diagnosis's simulations")->capture_default_str();
+  app.add_option("--plant-seeds", plant_seeds, "specimen seeds of the concealed recordings")->capture_default_str();
+  app.add_option("--work", work, "output folder (per case: recordings, truth.json, diagnosis.json)")->capture_default_str();
+  app.add_option("--report", report, "Markdown section to write (for make-report --section)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    nlohmann::json patch = nlohmann::json::object();
+    if (!patch_file.empty()) {
+      std::ifstream in(patch_file);
+      if (!in) throw ConfigError(patch_file + ": cannot open");
+      patch = nlohmann::json::parse(in);
+    }
+    const Study study = load_study_patched(config, profile, patch);
+    std::ifstream cin_(cases_file);
+    if (!cin_) throw ConfigError(cases_file + ": cannot open");
+    const nlohmann::json spec = nlohmann::json::parse(cin_);
+    BenchmarkSettings s;
+    s.work = work;
+    s.cache = std::filesystem::path(work) / "cache";
+    s.specimen_model = study.models.at(model).material;
+    s.base = model_variant(study, model);
+    for (const auto& c : spec.at("cases"))
+      s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object())});
+    s.diagnosis.steps = spec.value("steps", nlohmann::json::object());
+    if (spec.contains("mechanisms")) s.diagnosis.mechanisms = spec.at("mechanisms").get<std::vector<std::string>>();
+    s.diagnosis.seeds = seeds;
+    s.noise.seeds = plant_seeds;
+    s.tests.push_back({TestKind::compression, 0, 0});
+    if (tests == "all")
+      for (double load : study.shear.normal_loads) s.tests.push_back({TestKind::shear, load, 0});
+    else if (tests != "compression")
+      throw ConfigError("--tests: expected compression or all, got '" + tests + "'");
+    const BenchmarkResult r = blind_benchmark(study, s);
+    const std::string md = r.markdown();
+    std::fputs(md.c_str(), stdout);
+    write_atomically(std::filesystem::path(work) / "benchmark.json", [&](const std::filesystem::path& tmp) {
+      std::ofstream(tmp) << r.to_json().dump(2) << "\n";
+    });
+    if (!report.empty())
+      write_atomically(report, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << md; });
+    return r.all_pass() ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "blind-benchmark: error: %s\n", e.what());
+    return 1;
+  }
+}

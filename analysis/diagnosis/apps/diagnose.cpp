@@ -1,0 +1,62 @@
+// The discrepancy diagnosis on a folder of recordings (results schema): where the model disagrees,
+// which mechanism explains it, the refit, as JSON and as a Markdown report section.
+#include <cstdio>
+#include <fstream>
+
+#include <CLI/CLI.hpp>
+
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "ballast/atomic_file.h"
+
+using namespace ballast;
+using namespace ballast::analysis::diagnosis;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Discrepancy diagnosis: locate the mismatch between a model and recordings by test phase, in "
+               "units of the recordings' repeat scatter; rank the catalogue's mechanisms; refit the best."};
+  std::string config = "config/paper.json", profile, patch_file, model, recordings, out, report, steps_file;
+  std::string cache = "results/diagnosis-cache";
+  std::vector<std::uint64_t> seeds = {1, 2, 3};
+  std::vector<std::string> mechanisms;
+  bool no_refit = false;
+  app.add_option("--config", config, "study configuration")->capture_default_str();
+  app.add_option("--profile", profile, "profile of the study");
+  app.add_option("--patch", patch_file, "JSON merge patch over the profile");
+  app.add_option("--model", model, "the study's model to diagnose (e.g. calcite_hm)")->required();
+  app.add_option("--recordings", recordings, "folder of .h5 recordings (parse-recordings output)")->required();
+  app.add_option("--seeds", seeds, "specimen seeds of the simulations")->capture_default_str();
+  app.add_option("--mechanisms", mechanisms, "candidates (default: every registered one that applies)");
+  app.add_option("--steps", steps_file, "JSON of sensitivity steps per mechanism, e.g. {\"frame_compliance\": {\"compliance\": 1e-7}}");
+  app.add_flag("--no-refit", no_refit, "rank only");
+  app.add_option("--cache", cache, "simulation cache folder")->capture_default_str();
+  app.add_option("--out", out, "diagnosis JSON")->required();
+  app.add_option("--report", report, "Markdown section (for make-report --section)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    nlohmann::json patch = nlohmann::json::object();
+    if (!patch_file.empty()) {
+      std::ifstream in(patch_file);
+      if (!in) throw ConfigError(patch_file + ": cannot open");
+      patch = nlohmann::json::parse(in);
+    }
+    const Study study = load_study_patched(config, profile, patch);
+    DiagnosisSettings s;
+    s.seeds = seeds;
+    s.mechanisms = mechanisms;
+    s.refit_enabled = !no_refit;
+    if (!steps_file.empty()) {
+      std::ifstream in(steps_file);
+      if (!in) throw ConfigError(steps_file + ": cannot open");
+      s.steps = nlohmann::json::parse(in);
+    }
+    VariantRunner runner(study, study.models.at(model).material, cache);
+    const Diagnosis d = diagnose(runner, model_variant(study, model), read_recordings(recordings), s);
+    std::fputs(d.words.c_str(), stdout);
+    write_atomically(out, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << d.to_json().dump(2) << "\n"; });
+    if (!report.empty()) write_atomically(report, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << d.markdown(); });
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "diagnose: error: %s\n", e.what());
+    return 1;
+  }
+}

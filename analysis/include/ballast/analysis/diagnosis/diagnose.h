@@ -1,0 +1,77 @@
+#pragma once
+// The diagnosis from end to end (issue 11): locate, attribute, refit.
+//   1. simulate the base variant for every test the recordings hold (compression; shear at each
+//      normal load), one run per seed, and compare features (residuals.h);
+//   2. simulate each candidate mechanism switched on at its typical parameters on the same seeds
+//      (common specimens, so the signature is the mechanism's and not the specimens'), and rank
+//      (attribution.h);
+//   3. if there is a finding, refit the best mechanism's main parameter (Nelder-Mead in its
+//      logarithm, from the amplitude the ranking fitted), stopping when the chi-square improves by
+//      less than the scatter (1) per step;
+//   4. the paper's Eq. 1 errors of the medians before and after.
+// The recordings' metadata are not read beyond test kind, ballast and normal load.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ballast/analysis/diagnosis/attribution.h"
+#include "ballast/analysis/diagnosis/nelder_mead.h"
+#include "ballast/analysis/diagnosis/variant_runner.h"
+
+namespace ballast::analysis::diagnosis {
+
+struct DiagnosisSettings {
+  std::vector<std::uint64_t> seeds = {1, 2, 3};
+  std::vector<std::string> mechanisms;  // candidates; empty: every registered one that applies
+  // Sensitivity steps in place of the mechanisms' typical values, {"frame_compliance": {"compliance":
+  // 1e-7}}: a numerical choice for a rig of another scale, not knowledge of the data.
+  nlohmann::json steps = nlohmann::json::object();
+  FeatureSettings features;
+  ResidualSettings residuals;
+  RankSettings rank;
+  MinimiseSettings refit{1.0, 8};
+  bool refit_enabled = true;
+};
+
+// The paper's Eq. 1 between the medians of recordings and simulations.
+struct CurveErrors {
+  std::optional<double> compression_path;             // eps_rel(p_exp, p_sim)
+  std::map<double, double> dilation, shear_force;     // per normal load [N]
+  double total() const;                               // sum of all of them
+  nlohmann::json to_json() const;
+};
+
+struct Refit {
+  std::string mechanism;
+  std::vector<std::string> names;
+  std::vector<double> values;  // SI, in the mechanism's parameter order
+  double chi2_before = 0, chi2_after = 0;
+  int evaluations = 0;
+  bool converged = false;
+};
+
+struct Diagnosis {
+  std::vector<Residual> residuals;
+  Ranking ranking;
+  std::string words;
+  CurveErrors errors_before;
+  std::optional<Refit> refit;
+  std::vector<Residual> residuals_after;
+  std::optional<CurveErrors> errors_after;
+  dem::ModelVariant fitted;  // the base, with the refitted mechanism switched on if any
+  int simulations = 0, cache_hits = 0;
+
+  nlohmann::json to_json() const;
+  std::string markdown() const;  // a report section
+};
+
+Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const std::vector<Recording>& recordings,
+                   const DiagnosisSettings& settings);
+
+// Eq. 1 of the medians (time-shifted for compression, on the shear-path grid for shear).
+CurveErrors curve_errors(const std::vector<Recording>& measured, const std::vector<Recording>& simulated);
+
+}  // namespace ballast::analysis::diagnosis

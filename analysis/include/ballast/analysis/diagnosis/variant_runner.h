@@ -1,0 +1,52 @@
+#pragma once
+// Forward simulations for the diagnosis: the study's compression or shear test of a model variant
+// (solver/include/ballast/dem/mechanisms/mechanism.h) on a specimen made from a seed, as a
+// results-schema recording. Specimens and recordings are cached on disk under keys that hash
+// everything they depend on, so a rerun of a diagnosis costs no simulation.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "ballast/config.h"
+#include "ballast/dem/mechanisms/mechanism.h"
+#include "ballast/dem/simulation.h"
+#include "ballast/recording.h"
+
+namespace ballast::analysis::diagnosis {
+
+struct TestRequest {
+  TestKind kind = TestKind::compression;
+  double normal_load = 0;  // N, shear tests
+  std::uint64_t seed = 1;  // of the specimen
+};
+
+// A study with a JSON merge patch applied over one of its profiles (e.g. a tiny box for tests).
+Study load_study_patched(const std::filesystem::path& config, const std::string& profile, const nlohmann::json& patch);
+
+class VariantRunner {
+ public:
+  // specimen_model: the study's model whose recipe settles and compacts the specimens (the test's
+  // law and material start afresh on its geometry, as in the paper). cache: "" for none.
+  VariantRunner(Study study, std::string specimen_model, std::filesystem::path cache);
+
+  Recording run(const dem::ModelVariant& v, const TestRequest& r);
+  // The same under a load programme of its own (the concealed generator's jittered one).
+  Recording run(const dem::ModelVariant& v, const TestRequest& r, const Study& programme);
+
+  const Study& study() const { return study_; }
+  int simulations() const { return simulations_; }  // run, not read from the cache
+  int cache_hits() const { return hits_; }
+
+ private:
+  const dem::Simulation& specimen(std::uint64_t seed);
+
+  Study study_;
+  std::string specimen_model_;
+  std::filesystem::path cache_;
+  std::map<std::uint64_t, dem::Simulation> specimens_;
+  std::map<std::string, Recording> memo_;  // runs of this process, by key hash (before the frame's deflection)
+  int simulations_ = 0, hits_ = 0;
+};
+
+}  // namespace ballast::analysis::diagnosis

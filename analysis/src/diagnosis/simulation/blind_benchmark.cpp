@@ -1,0 +1,84 @@
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "ballast/atomic_file.h"
+
+namespace ballast::analysis::diagnosis {
+
+dem::ModelVariant model_variant(const Study& study, const std::string& model) {
+  const auto found = study.models.find(model);
+  if (found == study.models.end()) throw ConfigError(study.file.string() + ": /models/" + model + ": no such model");
+  dem::ModelVariant v;
+  v.ballast = study.material(found->second.material);
+  v.law = found->second.law;
+  return v;
+}
+
+bool BenchmarkResult::all_pass() const {
+  for (const auto& c : cases)
+    if (!c.score.pass) return false;
+  return !cases.empty();
+}
+
+std::string BenchmarkResult::markdown() const {
+  std::ostringstream md;
+  md << std::setprecision(3);
+  md << "## Blind benchmark of the discrepancy diagnosis\n\n"
+     << "| case | planted | diagnosis ranks first | finding | main parameter error | Eq. 1 reduction | pass | wall s |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : cases) {
+    md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism) << " | "
+       << (c.diagnosis.ranking.candidates.empty() ? "-" : c.diagnosis.ranking.candidates.front().mechanism) << " | "
+       << (c.diagnosis.ranking.finding ? "yes" : "no") << " | ";
+    if (c.score.parameter_error) md << 100 * *c.score.parameter_error << " %";
+    else md << "-";
+    md << " | ";
+    if (c.score.error_reduction) md << 100 * *c.score.error_reduction << " %";
+    else md << "-";
+    md << " | " << (c.score.pass ? "yes" : "**no**") << " | " << c.wall_seconds << " |\n";
+  }
+  md << "\n";
+  for (const auto& c : cases) md << "### " << c.planted.name << "\n\n" << c.score.summary << ".\n\n" << c.diagnosis.words << "\n";
+  return md.str();
+}
+
+nlohmann::json BenchmarkResult::to_json() const {
+  nlohmann::json j = {{"all_pass", all_pass()}, {"cases", nlohmann::json::array()}};
+  for (const auto& c : cases)
+    j["cases"].push_back({{"case", c.planted.name},
+                          {"planted", c.planted.mechanism},
+                          {"parameters", c.planted.parameters},
+                          {"score", c.score.to_json()},
+                          {"diagnosis", c.diagnosis.to_json()},
+                          {"wall_seconds", c.wall_seconds}});
+  return j;
+}
+
+BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& settings) {
+  BenchmarkResult out;
+  for (const ConcealedCase& c : settings.cases) {
+    const auto started = std::chrono::steady_clock::now();
+    const std::filesystem::path dir = settings.work / c.name;
+    {
+      VariantRunner generator(study, settings.specimen_model, settings.cache);
+      make_concealed(generator, settings.base, c, settings.noise, settings.tests, dir / "recordings", dir / "truth.json");
+    }
+    VariantRunner runner(study, settings.specimen_model, settings.cache);
+    const Diagnosis d = diagnose(runner, settings.base, read_recordings(dir / "recordings"), settings.diagnosis);
+    write_atomically(dir / "diagnosis.json", [&](const std::filesystem::path& tmp) {
+      std::ofstream(tmp) << d.to_json().dump(2) << "\n";
+    });
+    std::ifstream truth_in(dir / "truth.json");
+    const nlohmann::json truth = nlohmann::json::parse(truth_in);
+    BenchmarkCaseResult r{c, d, score(d, truth), 0};
+    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    out.cases.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace ballast::analysis::diagnosis

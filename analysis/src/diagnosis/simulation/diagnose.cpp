@@ -1,0 +1,264 @@
+#include "ballast/analysis/diagnosis/diagnose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+#include "ballast/analysis/comparison.h"
+#include "ballast/analysis/diagnosis/in_words.h"
+#include "ballast/analysis/recording_analysis.h"
+#include "ballast/analysis/shear_median.h"
+
+namespace ballast::analysis::diagnosis {
+namespace {
+
+// The tests the recordings hold: compression, and shear at each normal load.
+std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings) {
+  std::set<double> loads;
+  bool compression = false;
+  for (std::size_t k = 0; k < recordings.size(); ++k) {
+    const Recording& r = recordings[k];
+    if (r.meta.test_kind == TestKind::compression) compression = true;
+    else loads.insert(normal_load_of(r, "recording " + std::to_string(k + 1)));
+  }
+  std::vector<TestRequest> tests;
+  if (compression) tests.push_back({TestKind::compression, 0, 0});
+  for (double load : loads) tests.push_back({TestKind::shear, load, 0});
+  return tests;
+}
+
+std::vector<Recording> simulate(VariantRunner& runner, const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
+                                const std::vector<std::uint64_t>& seeds) {
+  std::vector<Recording> out;
+  for (TestRequest t : tests)
+    for (std::uint64_t seed : seeds) {
+      t.seed = seed;
+      out.push_back(runner.run(v, t));
+    }
+  return out;
+}
+
+std::vector<Recording> of_kind(const std::vector<Recording>& all, TestKind kind, double load) {
+  std::vector<Recording> out;
+  for (const Recording& r : all)
+    if (r.meta.test_kind == kind && (kind == TestKind::compression || std::abs(normal_load_of(r, "") - load) < 1e-6 * load))
+      out.push_back(r);
+  return out;
+}
+
+// Residuals on the keys of `reference` only, so that chi-squares before and after compare alike.
+std::vector<Residual> on_keys(const std::vector<Residual>& reference, const std::vector<Residual>& now) {
+  std::vector<Residual> out;
+  for (const Residual& r : reference) {
+    const auto found = std::find_if(now.begin(), now.end(), [&](const Residual& x) { return x.key == r.key; });
+    out.push_back(found != now.end() ? *found : r);  // a feature that could not be computed counts as it was
+  }
+  return out;
+}
+
+nlohmann::json residuals_json(const std::vector<Residual>& rs) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Residual& r : rs) {
+    const FeatureDescription d = describe_feature(r.key);
+    a.push_back({{"feature", r.key},
+                 {"phase", d.phase},
+                 {"unit", d.unit},
+                 {"measured", r.measured * d.to_unit},
+                 {"simulated", r.simulated * d.to_unit},
+                 {"in_scatter", r.in_scatter},
+                 {"t", r.t}});
+  }
+  return a;
+}
+
+// The step a mechanism's signature is taken at: its typical values, or those of `steps`.
+std::vector<double> step_values(const dem::Mechanism& m, const dem::ModelVariant& base, const nlohmann::json& steps) {
+  std::vector<double> values = dem::typical_values(m, base);
+  if (!steps.contains(m.name())) return values;
+  const auto params = m.parameters(base);
+  const nlohmann::json& given = steps.at(m.name());
+  for (std::size_t k = 0; k < params.size(); ++k)
+    if (given.contains(params[k].name))
+      values[k] = dem::parse_parameter(given.at(params[k].name), params[k].dimension, "steps." + m.name() + "." + params[k].name);
+  return values;
+}
+
+}  // namespace
+
+double CurveErrors::total() const {
+  double sum = compression_path.value_or(0.0);
+  for (const auto& [load, e] : dilation) sum += e;
+  for (const auto& [load, e] : shear_force) sum += e;
+  return sum;
+}
+
+nlohmann::json CurveErrors::to_json() const {
+  nlohmann::json j = {{"total", total()}};
+  if (compression_path) j["compression_path"] = *compression_path;
+  for (const auto& [load, e] : dilation) j["dilation"][std::to_string(static_cast<int>(std::lround(load)))] = e;
+  for (const auto& [load, e] : shear_force) j["shear_force"][std::to_string(static_cast<int>(std::lround(load)))] = e;
+  return j;
+}
+
+CurveErrors curve_errors(const std::vector<Recording>& measured, const std::vector<Recording>& simulated) {
+  CurveErrors e;
+  for (const TestRequest& t : tests_of(measured)) {
+    const std::vector<Recording> m = of_kind(measured, t.kind, t.normal_load), s = of_kind(simulated, t.kind, t.normal_load);
+    if (m.empty() || s.empty()) continue;
+    if (t.kind == TestKind::compression) {
+      std::vector<ForcePathSeries> ms, ss;
+      for (const Recording& r : m) ms.push_back(force_path_of(r, "recording"));
+      for (const Recording& r : s) ss.push_back(force_path_of(r, "simulation"));
+      const TimeShiftOptions options;
+      const TimeShiftedMedian mm = time_shifted_median(ms, medoid_reference(ms, options.method), options);
+      const TimeShiftedMedian sm = time_shifted_median(ss, medoid_reference(ss, options.method), options);
+      e.compression_path = compare_compression({mm.time, mm.force, mm.path}, {sm.time, sm.force, sm.path}, options).path_error;
+    } else {
+      std::vector<ShearSeries> ms, ss;
+      for (const Recording& r : m) ms.push_back(shear_series_of(r, "recording"));
+      for (const Recording& r : s) ss.push_back(shear_series_of(r, "simulation"));
+      const ShearMedian mm = shear_median(ms), sm = shear_median(ss);
+      const std::vector<double> vm = dilation_of(mm.vertical_path), vs = dilation_of(sm.vertical_path);
+      const ShearComparison c = compare_shear({mm.shear_path, vm, mm.shear_force}, {sm.shear_path, vs, sm.shear_force});
+      e.dilation[t.normal_load] = c.dilation_error;
+      e.shear_force[t.normal_load] = c.shear_force_error;
+    }
+  }
+  return e;
+}
+
+Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const std::vector<Recording>& recordings,
+                   const DiagnosisSettings& settings) {
+  const std::vector<TestRequest> tests = tests_of(recordings);
+  const FeatureTable measured = feature_table(recordings, settings.features);
+  const std::vector<Recording> base_runs = simulate(runner, base, tests, settings.seeds);
+  const FeatureTable base_features = feature_table(base_runs, settings.features);
+
+  Diagnosis d;
+  d.fitted = base;
+  d.residuals = residuals(measured, base_features, settings.residuals);
+  d.errors_before = curve_errors(recordings, base_runs);
+
+  std::vector<const dem::Mechanism*> candidates;
+  if (settings.mechanisms.empty()) {
+    candidates = dem::registered_mechanisms();
+  } else {
+    for (const std::string& name : settings.mechanisms) candidates.push_back(&dem::find_mechanism(name));
+  }
+  std::vector<Signature> signatures;
+  for (const dem::Mechanism* m : candidates) {
+    if (!m->applicable(base)) continue;
+    dem::ModelVariant on = base;
+    m->apply(on, step_values(*m, base, settings.steps));
+    if (on == base) continue;  // already switched on at its typical values: nothing to learn
+    const FeatureTable f = feature_table(simulate(runner, on, tests, settings.seeds), settings.features);
+    signatures.push_back(signature(m->name(), m->parameters(base).size(), d.residuals, base_features, f));
+  }
+  d.ranking = rank(d.residuals, signatures, settings.rank);
+  d.words = in_words(d.residuals, d.ranking, 6, settings.rank.t_threshold);
+
+  if (d.ranking.finding && settings.refit_enabled) {
+    const Candidate& best = d.ranking.candidates.front();
+    const dem::Mechanism& m = dem::find_mechanism(best.mechanism);
+    const std::vector<dem::MechanismParameter> params = m.parameters(base);
+    std::vector<double> values = step_values(m, base, settings.steps);
+    const dem::MechanismParameter& main = params.front();
+    auto variant_at = [&](double log_value) {
+      std::vector<double> v = values;
+      v[0] = std::clamp(std::exp(log_value), std::max(main.lo, 1e-300), main.hi);
+      dem::ModelVariant on = base;
+      m.apply(on, v);
+      return std::pair{on, v};
+    };
+    auto objective = [&](const std::vector<double>& x) {
+      const FeatureTable f = feature_table(simulate(runner, variant_at(x[0]).first, tests, settings.seeds), settings.features);
+      return chi_square(on_keys(d.residuals, residuals(measured, f, settings.residuals)));
+    };
+    const double amplitude = std::clamp(best.amplitude, 0.05, 20.0);
+    const double start = std::log(values[0]) + std::log(amplitude) / main.strength_exponent;
+    const Minimum min = nelder_mead(objective, {start}, {std::log(1.5)}, settings.refit);
+    const auto [fitted, fitted_values] = variant_at(min.x[0]);
+    Refit r;
+    r.mechanism = m.name();
+    for (const auto& p : params) r.names.push_back(p.name);
+    r.values = fitted_values;
+    r.chi2_before = chi_square(d.residuals);
+    r.chi2_after = min.value;
+    r.evaluations = min.evaluations;
+    r.converged = min.converged;
+    d.refit = r;
+    d.fitted = fitted;
+    const std::vector<Recording> after = simulate(runner, fitted, tests, settings.seeds);
+    d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, settings.features), settings.residuals));
+    d.errors_after = curve_errors(recordings, after);
+  }
+  d.simulations = runner.simulations();
+  d.cache_hits = runner.cache_hits();
+  return d;
+}
+
+nlohmann::json Diagnosis::to_json() const {
+  nlohmann::json j;
+  j["residuals"] = residuals_json(residuals);
+  j["null_chi2"] = ranking.null_chi2;
+  j["finding"] = ranking.finding;
+  j["reason"] = ranking.reason;
+  j["ranking"] = nlohmann::json::array();
+  for (const Candidate& c : ranking.candidates)
+    j["ranking"].push_back({{"mechanism", c.mechanism},
+                            {"parameters", c.parameters},
+                            {"amplitude", c.amplitude},
+                            {"explained", c.explained},
+                            {"chi2", c.chi2},
+                            {"criterion", c.criterion}});
+  j["words"] = words;
+  j["errors_before"] = errors_before.to_json();
+  if (refit) {
+    nlohmann::json values;
+    for (std::size_t k = 0; k < refit->names.size(); ++k) values[refit->names[k]] = refit->values[k];
+    j["refit"] = {{"mechanism", refit->mechanism}, {"values", values},           {"chi2_before", refit->chi2_before},
+                  {"chi2_after", refit->chi2_after}, {"evaluations", refit->evaluations}, {"converged", refit->converged}};
+    j["residuals_after"] = residuals_json(residuals_after);
+  }
+  if (errors_after) j["errors_after"] = errors_after->to_json();
+  j["fitted_variant"] = fitted.to_json();
+  j["simulations"] = simulations;
+  j["cache_hits"] = cache_hits;
+  return j;
+}
+
+std::string Diagnosis::markdown() const {
+  std::ostringstream md;
+  md << std::setprecision(3);
+  md << "## Discrepancy diagnosis\n\n" << words << "\n";
+  md << "| candidate | parameters | explains | criterion (null " << ranking.null_chi2 << ") |\n|---|---|---|---|\n";
+  for (const Candidate& c : ranking.candidates)
+    md << "| " << c.mechanism << " | " << c.parameters << " | " << 100 * c.explained << " % | " << c.criterion << " |\n";
+  md << "\n| Eq. 1 error | before | after |\n|---|---|---|\n";
+  auto row = [&](const std::string& what, double before, std::optional<double> after) {
+    md << "| " << what << " | " << before << " | ";
+    if (after) md << *after;
+    else md << "-";
+    md << " |\n";
+  };
+  if (errors_before.compression_path)
+    row("compression path", *errors_before.compression_path,
+        errors_after ? errors_after->compression_path : std::optional<double>{});
+  for (const auto& [load, e] : errors_before.dilation)
+    row("dilation at " + std::to_string(load / 1e3) + " kN", e,
+        errors_after ? std::optional<double>{errors_after->dilation.at(load)} : std::nullopt);
+  for (const auto& [load, e] : errors_before.shear_force)
+    row("shear force at " + std::to_string(load / 1e3) + " kN", e,
+        errors_after ? std::optional<double>{errors_after->shear_force.at(load)} : std::nullopt);
+  if (refit) {
+    md << "\nRefit of " << refit->mechanism << ":";
+    for (std::size_t k = 0; k < refit->names.size(); ++k) md << " " << refit->names[k] << " = " << refit->values[k];
+    md << " (SI); chi-square " << refit->chi2_before << " -> " << refit->chi2_after << " in " << refit->evaluations
+       << " evaluations.\n";
+  }
+  return md.str();
+}
+
+}  // namespace ballast::analysis::diagnosis

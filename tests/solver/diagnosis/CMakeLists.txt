@@ -1,0 +1,9 @@
+# Diagnosis tests (issue 11). analysis/diagnosis/ defines the libraries; until analysis/CMakeLists.txt
+# adds it, it is added from here (after the solver, whose targets it links).
+if(NOT TARGET ballast_diagnosis)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/analysis/diagnosis ${PROJECT_BINARY_DIR}/analysis/diagnosis)
+endif()
+ballast_add_test(diagnosis_units_test SOURCES features_test.cpp residuals_test.cpp attribution_test.cpp
+  nelder_mead_test.cpp LIBS ballast_diagnosis)
+ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_test.cpp LIBS ballast_solver)
+ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ballast_diagnosis_sim TIMEOUT 600)

@@ -1,0 +1,47 @@
+// The reduced blind benchmark (issue 11 acceptance): frame compliance, contact creep and a null case,
+// compression tests only, on the tiny 60 mm box (analysis/diagnosis/tiny-profile.json), two
+// concealed repeats and two simulated ones. Expected: the planted mechanism ranked first, its main
+// parameter within 25 %, Eq. 1 reduced by half; no finding in the null case. The numbers planted are
+// in analysis/diagnosis/blind-cases-tiny.json.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
+
+namespace ballast::analysis::diagnosis {
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  return nlohmann::json::parse(in);
+}
+
+TEST(DiagnosisBlind, ReducedBenchmark) {
+  const std::string src = BALLAST_SOURCE_DIR;
+  const Study study =
+      load_study_patched(src + "/config/paper.json", "quick", read_json(src + "/analysis/diagnosis/tiny-profile.json"));
+  const nlohmann::json spec = read_json(src + "/analysis/diagnosis/blind-cases-tiny.json");
+  BenchmarkSettings s;
+  s.work = std::filesystem::temp_directory_path() / ("diagnosis-blind-" + std::to_string(getpid()));
+  s.base = model_variant(study, "calcite");
+  for (const auto& c : spec.at("cases"))
+    s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object())});
+  s.diagnosis.steps = spec.at("steps");
+  s.diagnosis.mechanisms = spec.at("mechanisms").get<std::vector<std::string>>();
+  s.diagnosis.seeds = {1, 2};
+  s.noise.seeds = {101, 102};
+  s.tests = {{TestKind::compression, 0, 0}};
+  const BenchmarkResult r = blind_benchmark(study, s);
+  std::printf("%s", r.markdown().c_str());
+  ASSERT_EQ(r.cases.size(), 3u);
+  for (const auto& c : r.cases) EXPECT_TRUE(c.score.pass) << c.planted.name << ": " << c.score.summary;
+  std::filesystem::remove_all(s.work);
+}
+
+}  // namespace
+}  // namespace ballast::analysis::diagnosis

@@ -9,6 +9,7 @@
 #   DAG build     --dag on a fresh directory (parse, build the graph, print DOT)
 #   dry run       -n on a fresh directory (every job must run; each is listed with its reason)
 #   no-op rerun   a real run once everything is up to date (best of 3 for flow)
+# Times come from /usr/bin/time (10 ms resolution): wall and CPU (user + system).
 # flow builds the outputs once with -j2; Snakemake gets a copy of them (cp -a keeps the times, so
 # its mtime checks pass) instead of running 10,000 jobs itself.
 set -euo pipefail
@@ -36,19 +37,23 @@ generate() {
   done
 }
 
-seconds() {  # runs "$@" quietly, prints its wall time in seconds
-  local start end
-  start=$(date +%s.%N)
-  "$@" > /dev/null 2>&1 || { echo "failed: $*" >&2; exit 1; }
-  end=$(date +%s.%N)
-  echo "$end - $start" | bc -l
+# Runs "$@" quietly and prints "WALL CPU" in seconds (CPU = user + system, children included).
+# On a shared machine the wall time includes waiting for a core; the CPU time does not.
+seconds() {
+  local out=$work/time.txt
+  /usr/bin/time -f "%e %U %S" -o "$out" "$@" > /dev/null 2>&1 || { echo "failed: $*" >&2; exit 1; }
+  awk '{printf "%.3f %.3f\n", $1, $2 + $3}' "$out"
 }
 
-best_of_3() {
+ratio() {  # /usr/bin/time resolves 10 ms: below that a ratio means nothing
+  awk -v a="$1" -v b="$2" 'BEGIN { if (b < 0.01) print "n/a"; else printf "%.1fx\n", a / b }'
+}
+
+best_of_3() {  # the run with the least wall time
   local best="" t
   for _ in 1 2 3; do
     t=$(seconds "$@")
-    if [ -z "$best" ] || (($(echo "$t < $best" | bc -l))); then best=$t; fi
+    if [ -z "$best" ] || (($(echo "${t% *} < ${best% *}" | bc -l))); then best=$t; fi
   done
   echo "$best"
 }
@@ -74,10 +79,16 @@ cp -a "$work/flow/out" "$work/snake/out"
 s_noop=$(seconds snakemake -s Snakefile --cores 2)
 snakemake -s Snakefile --cores 2 -n 2>&1 | grep -q "Nothing to be done" || echo "note: Snakemake's no-op rerun planned work" >&2
 
-printf "\n%-14s %12s %14s %16s\n" "measure" "flow [s]" "snakemake [s]" "snakemake/flow"
+printf "\n%-12s %10s %10s %14s %14s %10s %10s\n" "measure" "flow wall" "flow CPU" "snakemake wall" \
+  "snakemake CPU" "wall ratio" "CPU ratio"
 for row in "DAG build:$f_dag:$s_dag" "dry run:$f_dry:$s_dry" "no-op rerun:$f_noop:$s_noop"; do
   IFS=: read -r name f s <<< "$row"
-  printf "%-14s %12.3f %14.3f %16.1f\n" "$name" "$f" "$s" "$(echo "$s / $f" | bc -l)"
+  read -r fw fc <<< "$f"
+  read -r sw sc <<< "$s"
+  printf "%-12s %9.3fs %9.3fs %13.3fs %13.3fs %10s %10s\n" "$name" "$fw" "$fc" "$sw" "$sc" \
+    "$(ratio "$sw" "$fw")" "$(ratio "$sc" "$fc")"
 done
-printf "\nflow's first build of all %d jobs with -j2: %.1f s (%.2f ms per job)\n" "$jobs" "$f_build" \
-  "$(echo "$f_build * 1000 / $jobs" | bc -l)"
+read -r bw bc_ <<< "$f_build"
+printf "\nflow's first build of all %d jobs with -j2: %.1f s wall, %.1f s CPU (%.2f ms wall per job)\n" "$jobs" "$bw" \
+  "$bc_" "$(echo "$bw * 1000 / $jobs" | bc -l)"
+echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg) (on $(nproc) cores)"

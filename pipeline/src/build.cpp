@@ -306,7 +306,7 @@ class Runner {
               {"wildcards", wildcards},
               {"run", run_id_},
               {"command", job.command},
-              {"shell", job.shell},
+              {"shell", *job.shell},
               {"params", job.spec.params},
               {"inputs", digest_map(g_, job.inputs, hashes_)},
               {"programs", digest_map(g_, job.programs, hashes_)},

@@ -1,6 +1,7 @@
 #include "flow/graph.h"
 
 #include <algorithm>
+#include <deque>
 
 namespace flow {
 
@@ -128,7 +129,7 @@ class Builder {
     }
     if (job.has_shell) {
       job.command = render_command(wf_, job.spec, job.spec.outputs, job.spec.threads);
-      job.shell = wf_.ast.rules[static_cast<std::size_t>(rule)].shell;
+      job.shell = &wf_.ast.rules[static_cast<std::size_t>(rule)].shell;
       detect_programs(job);
     }
     stack_.pop_back();
@@ -201,7 +202,7 @@ class Builder {
   const Workflow& wf_;
   Disk& disk_;
   Graph g_;
-  std::vector<GraphJob> jobs_;
+  std::deque<GraphJob> jobs_;  // grows without moving jobs
   std::vector<std::uint8_t> state_;  // 1 visiting, 2 done
   std::vector<std::uint8_t> resolved_;
   std::unordered_map<std::string, JobId> index_;

@@ -34,12 +34,15 @@ void collect_paths(const json& v, const Item& item, const Wildcards& wc, const s
   }
 }
 
-void paths_of(const std::vector<Item>& items, const EvalContext& ctx, const std::string& what,
-              std::vector<std::string>& out, std::vector<NamedRange>& names) {
-  for (const auto& item : items) {
+void paths_of(const std::vector<Item>& items, const std::vector<std::optional<Pattern>>& patterns,
+              const EvalContext& ctx, const std::string& what, std::vector<std::string>& out,
+              std::vector<NamedRange>& names) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Item& item = items[i];
     std::size_t begin = out.size();
     try {
-      collect_paths(evaluate(*item.value, ctx), item, *ctx.wildcards, what, out);
+      if (patterns[i]) out.push_back(normalize_path(patterns[i]->format(*ctx.wildcards, what)));
+      else collect_paths(evaluate(*item.value, ctx), item, *ctx.wildcards, what, out);
     } catch (const Error& e) {
       std::string msg = e.what();
       if (msg.rfind(item.loc.file, 0) == 0) throw;
@@ -79,10 +82,10 @@ JobInstance instantiate(const Workflow& wf, int rule_index, Wildcards wildcards)
       }
     }
   }
-  paths_of(ast.input, ctx, "inputs of rule '" + rule.name + "'", job.inputs, job.input_names);
-  paths_of(ast.log, ctx, "logs of rule '" + rule.name + "'", job.logs, job.log_names);
+  paths_of(ast.input, rule.input_patterns, ctx, "input of rule '" + rule.name + "'", job.inputs, job.input_names);
+  paths_of(ast.log, rule.log_patterns, ctx, "log of rule '" + rule.name + "'", job.logs, job.log_names);
   std::vector<NamedRange> unused;
-  paths_of(ast.programs, ctx, "programs of rule '" + rule.name + "'", job.programs, unused);
+  paths_of(ast.programs, rule.program_patterns, ctx, "program of rule '" + rule.name + "'", job.programs, unused);
 
   EvalContext formatted = ctx;
   formatted.format_strings = true;

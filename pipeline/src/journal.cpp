@@ -1,6 +1,7 @@
 #include "flow/journal.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,7 +46,8 @@ std::string unescape(std::string_view text) {
 
 struct Fields {
   std::vector<std::string_view> f;
-  explicit Fields(std::string_view line) {
+  void split(std::string_view line) {
+    f.clear();
     std::size_t start = 0;
     for (;;) {
       std::size_t tab = line.find('\t', start);
@@ -115,16 +117,22 @@ Journal::~Journal() {
 void Journal::load() {
   int fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return;
-  std::string text;
-  char buffer[1 << 16];
-  for (;;) {
-    ssize_t n = ::read(fd, buffer, sizeof buffer);
+  struct stat st {};
+  std::string text(::fstat(fd, &st) == 0 ? static_cast<std::size_t>(st.st_size) : 0, '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    ssize_t n = ::read(fd, text.data() + got, text.size() - got);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
+    got += static_cast<std::size_t>(n);
   }
   ::close(fd);
+  text.resize(got);
   std::string_view all(text);
+  // A job usually has two lines (started, done) and one file per output: size the tables once.
+  std::size_t line_count = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  jobs_.reserve(line_count / 2);
+  files_.reserve(line_count / 2);
   std::size_t start = 0;
   while (start < all.size()) {
     std::size_t end = all.find('\n', start);
@@ -137,7 +145,8 @@ void Journal::load() {
 void Journal::parse_line(std::string_view line) {
   ++lines_;
   if (line.empty() || line[0] == '#') return;
-  Fields fields(line);
+  static thread_local Fields fields;  // reused: one allocation for the whole log, not one per line
+  fields.split(line);
   const auto& f = fields.f;
   bool ok = false;
   switch (line[0]) {

@@ -87,7 +87,7 @@ std::vector<std::string> explain_change(const Graph& graph, JobId id, FileHashes
   if (old.is_discarded() || !old.is_object()) return {"the recorded state cannot be read; running again"};
   // The template is what a user edits; a rendered command that differs only through params,
   // paths or wildcards is explained by those instead.
-  const std::string& shell = job.shell;
+  const std::string& shell = *job.shell;
   if (old.value("shell", shell) != shell)
     out.push_back("shell command changed: '" + one_line(old.value("shell", std::string())) + "' -> '" +
                   one_line(shell) + "'");

@@ -66,6 +66,16 @@ Rule compile_rule(const Workflow& wf, const RuleAst& ast, int index,
                              rule.outputs.front().pattern.source() + "\" and \"" + out.pattern.source() + "\" differ");
     }
   }
+  auto literal_patterns = [](const std::vector<Item>& items) {
+    std::vector<std::optional<Pattern>> out;
+    for (const auto& item : items)
+      out.push_back(item.value->kind == Expr::Kind::String ? std::optional(Pattern::parse(item.value->text, item.loc))
+                                                           : std::nullopt);
+    return out;
+  };
+  rule.input_patterns = literal_patterns(ast.input);
+  rule.log_patterns = literal_patterns(ast.log);
+  rule.program_patterns = literal_patterns(ast.programs);
   if (!rule.outputs.empty() && !ast.has_shell)
     fail_at(ast.loc, "rule '" + ast.name + "' has outputs but no `shell:` command to make them");
   if (ast.has_shell) {

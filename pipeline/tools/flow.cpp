@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -32,6 +33,16 @@ struct Args {
   std::vector<std::string> force_rules, until_rules, resources;
 };
 
+// A large workflow's graph is freed by the OS when flow exits: freeing ten thousand jobs piece by
+// piece costs a sizeable part of a no-op run. The objects stay reachable, so leak checkers agree.
+template <class T, class... Args>
+T& kept_until_exit(Args&&... args) {
+  static auto* kept = new std::vector<std::shared_ptr<void>>();
+  auto object = std::make_shared<T>(std::forward<Args>(args)...);
+  kept->push_back(object);
+  return *object;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -58,14 +69,14 @@ int run(const Args& a) {
   const std::string state_dir = ".flow";
   const std::string journal_path = state_dir + "/journal";
   if (a.provenance) {
-    flow::Journal journal(journal_path);
+    flow::Journal& journal = kept_until_exit<flow::Journal>(journal_path);
     std::cout << flow::provenance_report(journal, a.targets).dump(2) << "\n";
     return 0;
   }
   auto t0 = clock::now();
   flow::RealDisk disk;
-  flow::Workflow wf = flow::load_workflow(disk, a.workflow, a.config);
-  flow::Graph graph = flow::build_graph(wf, flow::GraphOptions{a.targets}, disk);
+  auto& wf = kept_until_exit<flow::Workflow>(flow::load_workflow(disk, a.workflow, a.config));
+  auto& graph = kept_until_exit<flow::Graph>(flow::build_graph(wf, flow::GraphOptions{a.targets}, disk));
   double t_graph = seconds_since(t0);
 
   bool read_only = a.dry_run || a.summary || a.dag;
@@ -75,13 +86,13 @@ int run(const Args& a) {
     if (!lock->stale_note().empty() && !a.quiet) std::cerr << "flow: " << lock->stale_note() << "\n";
   }
   auto t1 = clock::now();
-  flow::Journal journal(journal_path);
+  auto& journal = kept_until_exit<flow::Journal>(journal_path);
   for (const auto& w : journal.warnings()) std::cerr << "flow: warning: " << w << "\n";
   if (!read_only) journal.open_for_append();
-  flow::FileHashes hashes(graph, journal, disk);
+  auto& hashes = kept_until_exit<flow::FileHashes>(graph, journal, disk);
   flow::PlanOptions plan_options{a.force_all, {a.force_rules.begin(), a.force_rules.end()},
                                  {a.until_rules.begin(), a.until_rules.end()}};
-  flow::Plan plan = flow::make_plan(graph, wf, journal, hashes, plan_options);
+  auto& plan = kept_until_exit<flow::Plan>(flow::make_plan(graph, wf, journal, hashes, plan_options));
   double t_plan = seconds_since(t1);
   if (a.timings)
     std::cerr << "flow: timings: graph " << t_graph << " s (" << graph.jobs.size() << " jobs), journal+plan " << t_plan

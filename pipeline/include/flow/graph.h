@@ -19,7 +19,7 @@ inline constexpr std::uint32_t kNone = ~0u;
 struct GraphJob {
   JobInstance spec;
   std::string command;  // with the final output names: what the signature covers
-  std::string shell;    // the rule's template, for explaining what changed
+  const std::string* shell = nullptr;  // the rule's template, for explaining what changed
   std::vector<FileId> inputs, outputs, programs;  // programs: declared plus detected in the command
   std::vector<JobId> deps, consumers;              // unique producer / consumer jobs
   bool runnable() const { return !outputs.empty() || has_shell; }

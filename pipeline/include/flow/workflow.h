@@ -2,6 +2,7 @@
 // A workflow ready for graph building: the file parsed, config loaded and merged, top-level
 // variables evaluated, and each rule's output patterns and shell template compiled.
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -29,6 +30,9 @@ struct Rule {
   std::string name;
   std::vector<OutputSpec> outputs;
   std::vector<std::string> wildcards;  // in order of first appearance in the outputs
+  // Per input/log/programs item: its pattern when the item is a plain string (the common case),
+  // parsed once here instead of once per job.
+  std::vector<std::optional<Pattern>> input_patterns, log_patterns, program_patterns;
   ShellTemplate shell;
 };
 

@@ -87,7 +87,7 @@ class SlurmExecutorTest : public ::testing::Test {
     old_ = fs::current_path();
     fs::current_path(dir_);
     opt_.poll_s = 0;
-    opt_.status_wait_s = 0;
+    opt_.status_wait_s = 2;  // long enough that no test job is taken for lost while the test sets it up
     opt_.submit_retry_s = 0;
     opt_.array_min = 3;
   }
@@ -222,6 +222,7 @@ TEST_F(SlurmExecutorTest, ACompletedJobWhoseStatusFileNeverArrivesFailsAfterTheW
 }
 
 TEST_F(SlurmExecutorTest, AJobSlurmForgotIsReportedAsLost) {
+  opt_.status_wait_s = 0;
   SlurmExecutor ex(opt_, slurm_, ".flow");
   ex.start(job(0, "a", "true"));
   EXPECT_EQ(collect(ex, 1), (std::map<std::size_t, int>{{0, 255}}));

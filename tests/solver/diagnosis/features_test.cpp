@@ -22,12 +22,13 @@ struct Curve {
   }
 };
 
-// Three cycles: a virgin branch from 0, two reloadings from `trough`; forces on a 25 N grid so that
+// Four cycles: a virgin branch from 0, three reloadings from `trough` (so that the median settlement
+// is a reloading one, not the virgin branch's larger step); forces on a 25 N grid so that
 // no ramp sample falls inside the 98 % band of the hold.
 Curve cycles() {
   Curve c;
   double path = 0;
-  for (int cycle = 0; cycle < 3; ++cycle) {
+  for (int cycle = 0; cycle < 4; ++cycle) {
     const double from = cycle == 0 ? 0 : trough;
     const double base = path;
     for (double f = from; f <= top + 1e-9; f += 25) {
@@ -70,7 +71,7 @@ TEST(DiagnosisFeatures, CompressionPhasesHaveTheSlopesTheCurveWasBuiltWith) {
   EXPECT_NEAR(f.at("unloading_slope"), k_unload, 1e-6 * k_unload);
   EXPECT_NEAR(f.at("hold_creep"), creep, 1e-12);
   // Reloading from the trough to the top and back: (knee - trough)/k_low + (top - knee)/k_high
-  // + creep - (top - trough)/k_unload per cycle.
+  // + creep - (top - trough)/k_unload per cycle (the median of the three increments).
   const double settlement = (knee - trough) / k_low + (top - knee) / k_high + creep - (top - trough) / k_unload;
   EXPECT_NEAR(f.at("settlement"), settlement, 1e-12);
   EXPECT_NEAR(f.at("initial_path"), 0.98 * top / k_virgin, 1e-12);  // the virgin branch to 98 % of its peak

@@ -18,6 +18,7 @@
 #include "flow/lock.h"
 #include "flow/plan.h"
 #include "flow/progress.h"
+#include "flow/slurm_executor.h"
 #include "flow/workflow.h"
 
 namespace {
@@ -31,7 +32,27 @@ struct Args {
   int cores = 1;
   flow::ConfigOptions config;
   std::vector<std::string> force_rules, until_rules, resources;
+  std::string executor = "local";
+  std::string slurm_config, slurm_partition, slurm_account;
+  std::vector<std::string> slurm_flags;
+  double slurm_poll_s = 0;
+  std::size_t slurm_array_min = 0;
 };
+
+// With SLURM, -j bounds the cores that submitted jobs request together, not this machine's.
+constexpr int kSlurmDefaultCores = 512;
+
+flow::SlurmOptions slurm_options(const Args& a) {
+  flow::SlurmOptions o = a.slurm_config.empty() ? flow::SlurmOptions{} : flow::load_slurm_options(a.slurm_config);
+  flow::SlurmRuleOptions given;
+  if (!a.slurm_partition.empty()) given.partition = a.slurm_partition;
+  if (!a.slurm_account.empty()) given.account = a.slurm_account;
+  given.flags = a.slurm_flags;
+  o.defaults = o.defaults.overlaid(given);
+  if (a.slurm_poll_s > 0) o.poll_s = a.slurm_poll_s;
+  if (a.slurm_array_min > 0) o.array_min = a.slurm_array_min;
+  return o;
+}
 
 // A large workflow's graph is freed by the OS when flow exits: freeing ten thousand jobs piece by
 // piece costs a sizeable part of a no-op run. The objects stay reachable, so leak checkers agree.
@@ -119,12 +140,18 @@ int run(const Args& a) {
   flow::Progress progress(stderr, terminal, plan.scheduled.size(), a.quiet);
   if (!a.quiet)
     progress.message("flow: " + std::to_string(plan.scheduled.size()) + " of " + std::to_string(graph.jobs.size()) +
-                     " jobs to run on " + std::to_string(a.cores) + " core(s)");
+                     " jobs to run " + (a.executor == "slurm" ? "through SLURM, requesting at most " : "on ") +
+                     std::to_string(a.cores) + " core(s)" + (a.executor == "slurm" ? " at once" : ""));
   auto t2 = clock::now();
   flow::BuildResult result;
   {
-    flow::LocalExecutor executor;
-    result = flow::run_build(wf, graph, plan, journal, hashes, disk, executor, progress, options);
+    flow::SlurmCli slurm_cli;
+    std::unique_ptr<flow::Executor> executor;
+    if (a.executor == "slurm")
+      executor = std::make_unique<flow::SlurmExecutor>(slurm_options(a), slurm_cli, state_dir,
+                                                       [&](const std::string& m) { progress.message(m); });
+    else executor = std::make_unique<flow::LocalExecutor>();
+    result = flow::run_build(wf, graph, plan, journal, hashes, disk, *executor, progress, options);
   }
   journal.compact_if_needed();
   std::string summary = "flow: " + std::to_string(result.ran) + " ran, " + std::to_string(result.cut_off) +
@@ -164,8 +191,18 @@ int main(int argc, char** argv) {
   app.add_flag("--notemp", a.keep_temp, "Keep temp() outputs");
   app.add_flag("-q,--quiet", a.quiet, "Print only errors");
   app.add_flag("--timings", a.timings, "Print how long graph building and planning took");
+  app.add_option("--executor", a.executor, "Where jobs run: local, or slurm (sbatch; the nodes must share this directory)")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
+  app.add_option("--slurm-config", a.slurm_config, "JSON file of SLURM settings, globally and per rule (pipeline/README.md)");
+  app.add_option("--slurm-partition", a.slurm_partition, "sbatch --partition for every job (wins over --slurm-config)");
+  app.add_option("--slurm-account", a.slurm_account, "sbatch --account for every job (wins over --slurm-config)");
+  app.add_option("--slurm-flag", a.slurm_flags, "Extra sbatch option for every job, e.g. --slurm-flag=--qos=normal");
+  app.add_option("--slurm-poll", a.slurm_poll_s, "Seconds between squeue calls (default 5)");
+  app.add_option("--slurm-array-min", a.slurm_array_min, "Submit at least this many like jobs of a rule as one array (default 8)");
   app.set_version_flag("--version", std::string(FLOW_VERSION_TEXT));
   CLI11_PARSE(app, argc, argv);
+  if (a.executor == "slurm" && app.count("--cores") == 0) a.cores = kSlurmDefaultCores;
   if (a.cores <= 0) a.cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     if (!a.directory.empty() && ::chdir(a.directory.c_str()) != 0)

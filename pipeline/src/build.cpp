@@ -331,12 +331,18 @@ class Runner {
   void report_status() {
     std::vector<std::string> running;
     double now = unix_now(), work = 0;
+    // Without history, a job is guessed to take as long as its rule's jobs so far in this run, or
+    // else as long as any job so far.
+    double all_time = 0;
+    int all_count = 0;
+    for (const auto& [rule, o] : observed_) all_time += o.first, all_count += o.second;
     bool known = true;
     for (JobId j : plan_.scheduled) {
       if (state_[j] == State::Done || state_[j] == State::Failed) continue;
       double est = est_[j];
       if (est < 0)
         if (auto o = observed_.find(rule_name(j)); o != observed_.end()) est = o->second.first / o->second.second;
+      if (est < 0 && all_count > 0) est = all_time / all_count;
       if (est < 0) known = false;
       if (state_[j] == State::Running) {
         running.push_back(g_.jobs[j].spec.key);

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "ballast/config.h"

@@ -12,8 +12,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Geometry>  // cross(), used by rotate_into_new_frame
-
 #include "ballast/dem/contact_law.h"
 
 namespace ballast::dem {

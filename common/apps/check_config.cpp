@@ -20,6 +20,7 @@ nlohmann::json restrict_to_model(const ballast::Study& s, const std::string& mod
   j["materials"] = materials;
   j["models"] = {{model, j["models"][model]}};
   j["ballasts"] = {m.ballast};
+  j["workflow"]["models"] = {model};
   return j;
 }
 

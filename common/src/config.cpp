@@ -350,7 +350,27 @@ Study parse_study(const nlohmann::json& doc, const std::string& source, const st
                     c.positive("horizontal_scale", "dimensionless")};
     c.finish();
   }
-  s.repeats = static_cast<int>(r.integer("repeats", 1));
+  {
+    ObjectReader w = r.object("workflow");
+    const std::string default_profile = w.string("profile");
+    const auto& models = w.get("models");
+    if (!models.is_array() || models.empty()) w.fail("models", "expected a non-empty array of model names");
+    for (const auto& m : models)
+      if (!m.is_string() || !s.models.count(m.get<std::string>()))
+        w.fail("models", "'" + m.dump() + "' is not a model in /models");
+    ObjectReader reps = w.object("repeats");
+    for (const auto& [name, n] : resolved["workflow"]["repeats"].items())
+      if (!name.starts_with("_")) reps.integer(name, 1);
+    // Every profile the file defines needs a repeat count; the one in use becomes Study::repeats.
+    std::set<std::string> needed = {"full", default_profile};
+    if (doc.contains("profiles") && doc["profiles"].is_object())
+      for (const auto& [name, patch] : doc["profiles"].items())
+        if (!name.starts_with("_")) needed.insert(name);
+    for (const std::string& name : needed) reps.integer(name, 1);
+    s.repeats = static_cast<int>(reps.integer(profile.empty() ? "full" : profile, 1));
+    reps.finish();
+    w.finish();
+  }
   r.finish();
   s.resolved = std::move(resolved);
   return s;

@@ -79,6 +79,7 @@ TEST(Config, QuickProfileIsAMergePatch) {
   // Keys the patch leaves alone keep the base value.
   EXPECT_EQ(quick.material("calcite"), full.material("calcite"));
   EXPECT_DOUBLE_EQ(quick.specimen.precompaction_speed, 0.05);
+  EXPECT_EQ(quick.repeats, 2);
   // Quick's box is 120/300 of the paper's length and 100/200 of its height.
   EXPECT_DOUBLE_EQ(full.comparison.force, 1);
   EXPECT_DOUBLE_EQ(quick.comparison.force, (0.3 * 0.3) / (quick.specimen.box.length * quick.specimen.box.width));
@@ -107,8 +108,11 @@ TEST(Config, UnknownKeyNamesItsPath) {
 
 TEST(Config, WrongTypeNamesItsPath) {
   auto doc = paper_json();
-  doc["repeats"] = "three";
-  expect_error(doc, {"/repeats", "integer"});
+  doc["workflow"]["repeats"]["full"] = "three";
+  expect_error(doc, {"/workflow/repeats/full", "integer"});
+  doc = paper_json();
+  doc["workflow"]["repeats"].erase("quick");
+  expect_error(doc, {"/workflow/repeats/quick", "missing"});
   doc = paper_json();
   doc["materials"]["calcite"]["young"] = true;
   expect_error(doc, {"/materials/calcite/young", "number or a string"});

@@ -142,7 +142,7 @@ struct Study {
   Simulation simulation;
   RecordingsSource recordings;
   ComparisonScale comparison;
-  int repeats = 0;
+  int repeats = 0;                             // /workflow/repeats of the profile in use
   nlohmann::json resolved;                     // the base with the profile applied, units as written
 
   const Material& material(const std::string& name) const;  // throws ConfigError

@@ -1,6 +1,7 @@
 #include "ballast/data/parse_recording.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "ballast/data/error.h"
@@ -133,7 +134,12 @@ Recording to_recording(const TextTable& t, const ManifestFile& entry, const Mani
   rec.meta.test_kind = entry.test_kind;
   rec.meta.normal_load = entry.normal_load;
   rec.meta.repeat = entry.repeat;
-  if (t.metadata.contains("seed")) rec.meta.seed = std::stoull(t.metadata.at("seed"));
+  if (t.metadata.contains("seed")) {
+    const std::string& seed = t.metadata.at("seed");
+    const auto [end, ec] = std::from_chars(seed.data(), seed.data() + seed.size(), rec.meta.seed);
+    if (ec != std::errc() || end != seed.data() + seed.size())
+      throw ParseError(t.file, 1, 0, "'# seed: " + seed + "' is not a non-negative integer");
+  }
   rec.meta.note = entry.note;
   if (t.metadata.contains("note")) rec.meta.note += (rec.meta.note.empty() ? "" : "; ") + t.metadata.at("note");
   rec.meta.parameters = {{"file", entry.path.generic_string()}, {"encoding", t.encoding},

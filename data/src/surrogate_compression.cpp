@@ -1,7 +1,9 @@
 // The compression surrogate: a manual operator drives the force through the programme of Fig. 3,
 // and a hysteretic path model turns the force history into the plate's vertical path.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "ballast/data/error.h"
@@ -19,6 +21,7 @@ struct Segment {
   double duration;      // s
   double from, to;      // N (equal for holds, apart from relaxation)
   double creep = 0;     // m of path that creeps during this hold
+  int branch = -1;      // the cycle whose loading branch this segment belongs to; -1 elsewhere
 };
 
 // Fig. 3 as a manual operator runs it: stepped loading through the levels, each held for `hold`
@@ -34,19 +37,21 @@ std::vector<Segment> operator_programme(const CompressionProgramme& p, const Com
     for (std::size_t i = 0; i < p.levels.size(); ++i) {
       const bool is_top = i + 1 == p.levels.size();
       const double target = p.levels[i] + rng.normal(0, k.level_deviation);
-      s.push_back({Phase::ramp, std::abs(target - force) / rng.uniform(k.loading_rate[0], k.loading_rate[1]), force, target});
+      s.push_back({Phase::ramp, std::abs(target - force) / rng.uniform(k.loading_rate[0], k.loading_rate[1]), force, target,
+                   0.0, cycle});
       const double nominal = (cycle == 0 || is_top) ? p.long_hold : p.hold;
       const double duration = std::max(0.5 * nominal, nominal + rng.normal(0, k.hold_jitter) + rng.uniform(0, k.reaction_delay));
       double creep = is_top ? plan.settlement * k.top_creep_share : 0.0;
       if (cycle == 0 && i == 0) creep += plan.initial_path * k.initial_path_creep;
       const double relaxed = target - k.hold_relaxation * rng.uniform(0.5, 1.5);
-      s.push_back({Phase::hold, duration, target, relaxed, creep});
+      s.push_back({Phase::hold, duration, target, relaxed, creep, cycle});
       force = relaxed;
     }
     const bool last = cycle + 1 == p.cycles;
     const double between = last ? 0.0 : std::max(0.0, p.unload_level + rng.normal(0, 0.2 * k.level_deviation));
     s.push_back({Phase::unload, (force - between) / rng.uniform(k.unloading_rate[0], k.unloading_rate[1]), force, between});
-    s.push_back({Phase::hold, last ? rng.uniform(10, 30) : k.unload_hold + rng.uniform(-10, 10), between, between});
+    const double pause = std::max(0.0, p.unload_hold + rng.uniform(-k.unload_hold_jitter, k.unload_hold_jitter));
+    s.push_back({Phase::hold, last ? rng.uniform(10, 30) : pause, between, between});
     force = between;
   }
   return s;
@@ -91,10 +96,12 @@ SensorSeries simulate_compression(const CompressionPlan& plan, const Compression
   const double dt = sample_interval / per_sample;
   double path = 0, force = 0, peak_force = 0;
   long step = 0;
+  int branch = -1;
   auto record = [&] {
     const long now = step++;
     if (now % per_sample != 0) return;
     out.time.push_back(double(now) * dt);
+    out.loading_branch.push_back(branch);
     out.normal_force.push_back(force + rng.normal(0, k.load_cell_noise));
     const double tilt = plan.tilt_per_path * path;
     const double gx = std::tan(tilt) * std::cos(plan.tilt_direction), gy = std::tan(tilt) * std::sin(plan.tilt_direction);
@@ -103,6 +110,7 @@ SensorSeries simulate_compression(const CompressionPlan& plan, const Compression
                                rng.normal(0, k.sensor_noise_compression));
   };
   for (const Segment& seg : segments) {
+    branch = seg.branch;
     const long steps = std::max(1L, std::lround(seg.duration / dt));
     for (long i = 0; i < steps; ++i) {
       record();
@@ -134,6 +142,39 @@ SensorSeries simulate_compression(const CompressionPlan& plan, const Compression
   }
   record();
   return out;
+}
+
+double loading_stiffness(const SensorSeries& s, double f_lo, double f_hi) {
+  std::map<int, std::array<double, 5>> sums;  // per branch: n, sum p, sum F, sum p^2, sum p F
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    const double f = s.normal_force[i];
+    if (s.loading_branch[i] < 0 || f < f_lo || f > f_hi) continue;
+    const double p = (s.sensors[0][i] + s.sensors[1][i] + s.sensors[2][i] + s.sensors[3][i]) / 4;
+    auto& a = sums[s.loading_branch[i]];
+    a[0] += 1, a[1] += p, a[2] += f, a[3] += p * p, a[4] += p * f;
+  }
+  double total = 0;
+  int branches = 0;
+  for (const auto& [branch, a] : sums) {
+    const double denominator = a[0] * a[3] - a[1] * a[1];
+    if (a[0] < 2 || denominator <= 0) continue;
+    total += (a[0] * a[4] - a[1] * a[2]) / denominator;
+    ++branches;
+  }
+  if (branches == 0) throw DataError("compression surrogate: no loading branch has samples in B's force window");
+  return total / branches;
+}
+
+CompressionPlan calibrate_stiffness(CompressionPlan plan, const CompressionProgramme& programme, const SurrogateKnobs& k,
+                                    const SensorPositions& positions, double sample_interval) {
+  if (programme.levels.size() < 3) throw DataError("compression programme: B's window needs at least three levels");
+  const double f_lo = programme.levels[1], f_hi = programme.levels[programme.levels.size() - 2];
+  const double target = plan.stiffness;
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    const double measured = loading_stiffness(simulate_compression(plan, programme, k, positions, sample_interval), f_lo, f_hi);
+    plan.stiffness *= target / measured;
+  }
+  return plan;
 }
 
 }  // namespace ballast::data

@@ -40,6 +40,20 @@ std::vector<double> scatter_factors(int n, double d, Rng& rng) {
   return f;
 }
 
+// Positions 0..n-1 ordered by their distance from the middle (the median's position first), ties
+// in random order.
+std::vector<std::size_t> middle_out(std::size_t n, Rng& rng) {
+  std::vector<std::size_t> order(n);
+  std::vector<double> tie(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i, tie[i] = rng.uniform();
+  const double mid = double(n - 1) / 2;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const double da = std::abs(double(a) - mid), db = std::abs(double(b) - mid);
+    return da != db ? da < db : tie[a] < tie[b];
+  });
+  return order;
+}
+
 std::string kn_label(double newtons) {
   char s[32];
   std::snprintf(s, sizeof s, "%gkN", newtons / 1e3);
@@ -59,29 +73,28 @@ void plan_compression(const BallastTargets& b, int n, std::uint64_t seed, const 
   const std::vector<double> settlement = spread_with_median(b.settlement_per_cycle * (1 - k.settlement_spread),
                                                             b.settlement_per_cycle,
                                                             b.settlement_per_cycle * (1 + k.settlement_spread), n, rng);
-  // The test with the median initial path gets the median stiffness and settlement: a median over
-  // aligned paths follows that test, so the median curve keeps the published slope.
-  const std::size_t median_slot = std::size_t((n - 1) / 2);
-  std::vector<double> sorted_initial = initial;
-  std::sort(sorted_initial.begin(), sorted_initial.end());
-  const auto median_test = std::size_t(std::find(initial.begin(), initial.end(), sorted_initial[median_slot]) - initial.begin());
-  std::vector<std::size_t> slots, settlement_slots;
-  for (std::size_t i = 0; i < std::size_t(n); ++i)
-    if (i != median_slot) slots.push_back(i);
-  settlement_slots = slots;
-  rng.shuffle(slots);
-  rng.shuffle(settlement_slots);
-  std::size_t next = 0;
+  // Stiffness follows the initial path from the middle out: the test with the median initial path
+  // gets the median B, its neighbours in initial path the B values next to the median, and so on. A
+  // median over aligned paths follows the test(s) in the middle of the initial paths, so the median
+  // curve keeps the published slope. Settlement is random apart from the median test's.
+  std::vector<std::size_t> by_initial(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < by_initial.size(); ++i) by_initial[i] = i;
+  std::sort(by_initial.begin(), by_initial.end(), [&](std::size_t a, std::size_t c) { return initial[a] < initial[c]; });
+  const std::vector<std::size_t> test_order = middle_out(std::size_t(n), rng), slot_order = middle_out(std::size_t(n), rng);
+  std::vector<std::size_t> stiffness_slot(static_cast<std::size_t>(n)), settlement_slot(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < test_order.size(); ++k) stiffness_slot[by_initial[test_order[k]]] = slot_order[k];
+  std::vector<std::size_t> shuffled(slot_order.begin() + 1, slot_order.end());
+  rng.shuffle(shuffled);
+  settlement_slot[by_initial[test_order[0]]] = slot_order[0];
+  for (std::size_t k = 1; k < test_order.size(); ++k) settlement_slot[by_initial[test_order[k]]] = shuffled[k - 1];
   for (int i = 0; i < n; ++i) {
     CompressionPlan p;
     p.ballast = b.name;
     p.repeat = i + 1;
     p.seed = derive_seed(seed, b.name + "/compression/" + std::to_string(i + 1));
     p.initial_path = initial[i];
-    const bool median = std::size_t(i) == median_test;
-    p.stiffness = stiffness[median ? median_slot : slots[next]];
-    p.settlement = settlement[median ? median_slot : settlement_slots[next]];
-    if (!median) ++next;
+    p.stiffness = p.target_stiffness = stiffness[stiffness_slot[i]];
+    p.settlement = settlement[settlement_slot[i]];
     p.tilt_per_path = rng.uniform(0, k.tilt_per_path);
     p.tilt_direction = rng.uniform(0, 2 * std::numbers::pi);
     out.push_back(p);
@@ -154,7 +167,8 @@ std::string sensor_cells(const SensorSeries& s, std::size_t i) {
 }
 
 std::string compression_text(const CompressionPlan& p, const SensorSeries& s, const SurrogateRequest& r) {
-  const nlohmann::json construction = {{"B_kN_per_mm", p.stiffness / 1e6}, {"initial_path_mm", p.initial_path * 1e3},
+  const nlohmann::json construction = {{"B_kN_per_mm", p.target_stiffness / 1e6}, {"stiffness_kN_per_mm", p.stiffness / 1e6},
+                                       {"initial_path_mm", p.initial_path * 1e3},
                                        {"settlement_mm_per_cycle", p.settlement * 1e3}};
   std::string text = preamble("Druckversuch " + p.ballast + " " + std::to_string(p.repeat), p.seed, r.seed, construction,
                               r.code_version);
@@ -218,7 +232,8 @@ Manifest write_surrogate_set(const SurrogateRequest& r, const std::filesystem::p
   ProgressBar bar(progress, "make-surrogate");
   const std::size_t total = plans.compression.size() + plans.shear.size();
   std::size_t done = 0;
-  for (const CompressionPlan& p : plans.compression) {
+  for (const CompressionPlan& planned : plans.compression) {
+    const CompressionPlan p = calibrate_stiffness(planned, r.compression, r.knobs, r.sensor_positions, r.targets.sample_interval);
     char name[96];
     std::snprintf(name, sizeof name, "%s-compression-%02d.csv", p.ballast.c_str(), p.repeat);
     const SensorSeries s = simulate_compression(p, r.compression, r.knobs, r.sensor_positions, r.targets.sample_interval);

@@ -105,6 +105,11 @@ TEST_F(DataParseRecordingErrors, SurrogateFlagMustMatchTheManifest) {
             "bad.csv:1: the file says 'source: surrogate' but the manifest lists it as experiment");
 }
 
+TEST_F(DataParseRecordingErrors, MalformedSeed) {
+  EXPECT_EQ(error_of("# seed: twelve\n" + kHeader + "0;1;1;1;1;1\n2;1;1;1;1;1\n"),
+            "bad.csv:1: '# seed: twelve' is not a non-negative integer");
+}
+
 TEST_F(DataParseRecordingErrors, ShearNeedsShearColumns) {
   const Manifest m = fixtures();
   ManifestFile f = m.files[0];

@@ -22,13 +22,13 @@ struct SurrogateKnobs {
   double sensor_noise_compression = 1e-6;    // m, per position sensor
   double sensor_noise_shear = 3e-6;          // m
   double shear_path_noise = 5e-6;            // m
-  double level_deviation = 300;              // N, sd of a manually held level around its target
+  double level_deviation = 150;              // N, sd of a manually held level around its target
   double hold_relaxation = 100;              // N, force lost during a hold as the specimen creeps
   double hold_jitter = 6;                    // s, sd of a hold's length around its nominal value
   double reaction_delay = 15;                // s, the operator's delay before the next step, at most
   std::array<double, 2> loading_rate{250, 600};      // N/s, range of manual loading rates
   std::array<double, 2> unloading_rate{800, 1500};   // N/s
-  double unload_hold = 30;                   // s, pause at the force between cycles
+  double unload_hold_jitter = 10;            // s, +- around the programme's unload_hold
   double initial_idle_max = 40;              // s, recording before the operator starts loading
   std::array<double, 2> initial_path{0.1e-3, 0.75e-3};   // m, below 15 kN; with the elastic part < 1 mm
   double initial_path_force = 0.15;          // fraction of the first level over which it mostly happens
@@ -60,7 +60,8 @@ struct CompressionPlan {
   std::string ballast;
   int repeat = 0;
   std::uint64_t seed = 0;
-  double stiffness = 0;        // N/m, B
+  double stiffness = 0;        // N/m, B as planned (then as calibrated, see calibrate_stiffness)
+  double target_stiffness = 0; // N/m, the B that the recording's measured slope reproduces
   double initial_path = 0;     // m
   double settlement = 0;       // m per cycle
   double tilt_per_path = 0, tilt_direction = 0;  // rad/m, rad
@@ -83,12 +84,20 @@ struct ShearPlan {
 struct SensorSeries {
   std::vector<double> time, normal_force, shear_path, shear_force;
   std::array<std::vector<double>, 4> sensors;
+  std::vector<int> loading_branch;  // compression: the cycle whose loading branch a sample is on, else -1
 };
 
 using SensorPositions = std::array<std::array<double, 2>, 4>;
 
 SensorSeries simulate_compression(const CompressionPlan& plan, const CompressionProgramme& programme,
                                   const SurrogateKnobs& knobs, const SensorPositions& positions, double sample_interval);
+// B as the paper measures it: the least-squares slope of force over the mean sensor path on each
+// loading branch between f_lo and f_hi, averaged over the branches. Throws DataError without data.
+double loading_stiffness(const SensorSeries& s, double f_lo, double f_hi);
+// The plan with its stiffness scaled until the measured B (window: second to second-last level)
+// equals the planned one: noise and manual levels would otherwise bias it by a percent or two.
+CompressionPlan calibrate_stiffness(CompressionPlan plan, const CompressionProgramme& programme, const SurrogateKnobs& knobs,
+                                    const SensorPositions& positions, double sample_interval);
 SensorSeries simulate_shear(const ShearPlan& plan, const ShearProgramme& programme, const SurrogateKnobs& knobs,
                             const SensorPositions& positions, double sample_interval);
 

@@ -25,12 +25,20 @@ SurrogateRequest paper_request(std::uint64_t seed) {
   return r;
 }
 
+namespace {
+struct RemovedAtExit {
+  std::filesystem::path dir;
+  ~RemovedAtExit() { std::filesystem::remove_all(dir); }
+};
+}  // namespace
+
 const SurrogateSet& paper_surrogate_set() {
   static const SurrogateSet set = [] {
     SurrogateSet s;
     const Study study = load_study(std::filesystem::path(BALLAST_SOURCE_DIR) / "config" / "paper.json");
     s.request = paper_request(study.recordings.surrogate_seed);
     s.dir = std::filesystem::temp_directory_path() / ("ballast-surrogate-" + std::to_string(::getpid()));
+    static const RemovedAtExit cleanup{s.dir};
     s.manifest = write_surrogate_set(s.request, s.dir);
     for (const auto& f : s.manifest.files) s.recordings.push_back(parse_recording(f, s.manifest));
     return s;

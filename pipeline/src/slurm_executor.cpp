@@ -54,6 +54,7 @@ SlurmExecutor::SlurmExecutor(SlurmOptions options, SlurmClient& client, const st
   workdir_ = fs::current_path().string();
   submit_root_ = (fs::absolute(state_dir) / "slurm").lexically_normal().string();
   fs::create_directories(submit_root_);
+  cancel_leftovers();
   sigemptyset(&mask_);
   for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&mask_, s);
   ::sigprocmask(SIG_BLOCK, &mask_, &old_mask_);
@@ -66,6 +67,20 @@ SlurmExecutor::~SlurmExecutor() {
     if (std::find(ids.begin(), ids.end(), a.base_id) == ids.end()) ids.push_back(a.base_id);
   if (!ids.empty()) client_.cancel(ids);
   ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
+}
+
+void SlurmExecutor::cancel_leftovers() {
+  // The run lock admits one runner per directory, so every submission directory still here was
+  // left by a runner that died (kill -9, power loss) with its jobs possibly still queued.
+  std::vector<std::string> ids;
+  for (const auto& entry : fs::directory_iterator(submit_root_)) {
+    std::string id = read_text((entry.path() / "job_id").string());
+    if (!id.empty()) ids.push_back(id);
+    fs::remove_all(entry.path());
+  }
+  if (ids.empty()) return;
+  client_.cancel(ids);  // jobs that already ended make scancel complain; nothing to do about them
+  if (notify_) notify_("flow: cancelled SLURM job(s) " + joined(ids) + ", left behind by an earlier flow that was killed");
 }
 
 void SlurmExecutor::start(const ExecJob& job) {
@@ -129,6 +144,7 @@ void SlurmExecutor::submit(std::vector<Queued>& group, std::size_t begin, std::s
     fs::remove_all(dir);
     return;
   }
+  write_atomically(dir + "/job_id", r.job_id);
   if (as_array && notify_)
     notify_("flow: submitted " + std::to_string(n) + " jobs of rule " + rule_of_key(first.name) + " as SLURM array job " +
             r.job_id + " (task list: " + script + ")");

@@ -5,7 +5,8 @@
 // all submitted jobs at most once per poll_s (sacct for jobs squeue has forgotten), and reads
 // each job's status file; a job is done when its status file says so or SLURM says it ended. What
 // SLURM reports (time limit, memory, node failure, cancellation) is appended to the job's log, so
-// the runner's failure report shows it. Nothing compares clocks across hosts.
+// the runner's failure report shows it. Nothing compares clocks across hosts. Jobs left queued by
+// a runner that was killed are cancelled when the next one starts.
 #include <signal.h>
 
 #include <chrono>
@@ -52,6 +53,7 @@ class SlurmExecutor final : public Executor {
     std::optional<Clock::time_point> cancelled_at;
   };
 
+  void cancel_leftovers();
   void submit_queued();
   void submit(std::vector<Queued>& group, std::size_t begin, std::size_t end, bool as_array);
   void poll();

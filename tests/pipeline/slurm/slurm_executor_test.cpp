@@ -284,5 +284,25 @@ TEST_F(SlurmExecutorTest, RefusedSubmissionFailsTheJobsWithSbatchsMessage) {
       << log;
 }
 
+TEST_F(SlurmExecutorTest, JobsLeftByAKilledRunnerAreCancelledByTheNextOne) {
+  {
+    SlurmExecutor first(opt_, slurm_, ".flow");
+    first.start(job(0, "a", "sleep 100"));
+    first.wait(0ms);
+    slurm_.set("100", "RUNNING");
+    // A killed runner neither cancels nor cleans up: copy its submission directory before the
+    // destructor (which a kill -9 would not run) removes nothing but cancels.
+    fs::copy(dir_ / ".flow/slurm", dir_ / "left", fs::copy_options::recursive);
+  }
+  fs::remove_all(dir_ / ".flow/slurm");
+  fs::rename(dir_ / "left", dir_ / ".flow/slurm");
+  slurm_.cancelled.clear();
+  std::string notes;
+  SlurmExecutor second(opt_, slurm_, ".flow", [&](const std::string& m) { notes += m; });
+  EXPECT_EQ(slurm_.cancelled, std::vector<std::string>{"100"});
+  EXPECT_NE(notes.find("cancelled SLURM job(s) 100, left behind by an earlier flow that was killed"), std::string::npos);
+  EXPECT_TRUE(fs::is_empty(dir_ / ".flow/slurm"));
+}
+
 }  // namespace
 }  // namespace flow

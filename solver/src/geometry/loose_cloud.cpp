@@ -53,11 +53,4 @@ std::vector<ClumpPose> loose_cloud(const ClumpTemplate& clump, int count, const 
   return cloud;
 }
 
-std::vector<Eigen::Vector3d> sphere_centres(const ClumpTemplate& clump, const ClumpPose& pose) {
-  std::vector<Eigen::Vector3d> centres;
-  centres.reserve(clump.centres.size());
-  for (const Eigen::Vector3d& c : clump.centres) centres.push_back(pose.position + pose.orientation * c);
-  return centres;
-}
-
 }  // namespace ballast::dem

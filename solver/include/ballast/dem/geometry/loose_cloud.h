@@ -27,7 +27,13 @@ struct CloudRegion {
 std::vector<ClumpPose> loose_cloud(const ClumpTemplate& clump, int count, const CloudRegion& region,
                                    std::uint64_t seed);
 
-// World-frame sphere centres of a posed clump, in template order.
-std::vector<Eigen::Vector3d> sphere_centres(const ClumpTemplate& clump, const ClumpPose& pose);
+// World-frame sphere centres of a posed clump, in template order. Inline, so that the engine's
+// library can place clumps without linking this CGAL-bound one.
+inline std::vector<Eigen::Vector3d> sphere_centres(const ClumpTemplate& clump, const ClumpPose& pose) {
+  std::vector<Eigen::Vector3d> centres;
+  centres.reserve(clump.centres.size());
+  for (const Eigen::Vector3d& c : clump.centres) centres.push_back(pose.position + pose.orientation * c);
+  return centres;
+}
 
 }  // namespace ballast::dem

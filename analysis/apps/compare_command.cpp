@@ -3,6 +3,7 @@
 #include <string>
 
 #include "ballast/analysis/comparison.h"
+#include "ballast/config.h"
 #include "ballast/analysis/error.h"
 #include "ballast/analysis/metrics_json.h"
 #include "ballast/analysis/recording_analysis.h"
@@ -36,12 +37,16 @@ struct SimulationScale {
 };
 
 struct CompareCommand {
-  std::string experiment, simulation, metrics_out, scaled_out;
+  std::string experiment, simulation, metrics_out, scaled_out, scale_from;
   AlignmentFlags alignment;
   WindowFlags windows;
   SimulationScale scale;
 
-  void run() const {
+  void run() {
+    if (!scale_from.empty()) {
+      const ComparisonScale c = load_study(scale_from).comparison;
+      scale = {c.force, c.vertical, c.horizontal};
+    }
     const Inputs in = read_all({experiment, simulation});
     const Recording& e = in.recordings[0];
     const Recording s = scale.apply(in.recordings[1]);
@@ -95,15 +100,22 @@ void add_compare_command(CLI::App& app) {
   cmd->windows.add_compression_to(*sub);
   cmd->windows.add_shear_to(*sub);
   cmd->windows.add_study_to(*sub);
-  sub->add_option("--scale-force", cmd->scale.force, "multiply the simulation's forces (reduced box: area ratio)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub->add_option("--scale-vertical", cmd->scale.vertical, "multiply the simulation's vertical path (height ratio)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub->add_option("--scale-horizontal", cmd->scale.horizontal, "multiply the simulation's shear path (length ratio)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  auto* f = sub->add_option("--scale-force", cmd->scale.force, "multiply the simulation's forces (reduced box: area ratio)")
+                ->check(CLI::PositiveNumber)
+                ->capture_default_str();
+  auto* v = sub->add_option("--scale-vertical", cmd->scale.vertical, "multiply the simulation's vertical path (height ratio)")
+                ->check(CLI::PositiveNumber)
+                ->capture_default_str();
+  auto* h = sub->add_option("--scale-horizontal", cmd->scale.horizontal,
+                            "multiply the simulation's shear path (length ratio)")
+                ->check(CLI::PositiveNumber)
+                ->capture_default_str();
+  sub->add_option("--scale-from", cmd->scale_from,
+                  "take the three scales from a study file's comparison section (e.g. check-config -m output)")
+      ->check(CLI::ExistingFile)
+      ->excludes(f)
+      ->excludes(v)
+      ->excludes(h);
   sub->callback([cmd] { cmd->run(); });
 }
 

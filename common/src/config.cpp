@@ -322,6 +322,10 @@ Study parse_study(const nlohmann::json& doc, const std::string& source, const st
     if (std::find(s.ballasts.begin(), s.ballasts.end(), model.ballast) == s.ballasts.end())
       m.fail("ballast", "'" + model.ballast + "' is not in /ballasts");
     if (model.law.empty()) m.fail("law", "expected a contact-law name");
+    // The paper's workflow finds a model's recordings by its name, "<ballast>_<variant>".
+    if (!name.starts_with(model.ballast + "_") || name.size() == model.ballast.size() + 1)
+      m.fail("ballast", "a model's name must be <ballast>_<variant> (model '" + name + "', ballast '" +
+                            model.ballast + "')");
     m.finish();
     s.models[name] = model;
   }

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "folder for index.html and report.md")->capture_default_str();
   app.add_option("--config", config, "study configuration")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "profile the results were made with");
-  app.add_option("--provenance", provenance, "task-runner provenance records (JSON) for stage run times");
+  app.add_option("--provenance", provenance, "`flow --provenance` output (JSON) for the run time of each stage");
   app.add_option("--section", sections, "extra Markdown sections to append (e.g. the diagnosis)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -34,8 +34,10 @@ int main(int argc, char** argv) {
       std::ifstream f(p);
       nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
       if (j.is_discarded()) throw std::runtime_error(p + ": not valid JSON");
-      if (j.is_array()) records.insert(records.end(), j.begin(), j.end());
-      else records.push_back(j);
+      // `flow --provenance` writes {"last_run": N, "records": [...]}.
+      const nlohmann::json& list = j.contains("records") ? j["records"] : j;
+      if (list.is_array()) records.insert(records.end(), list.begin(), list.end());
+      else records.push_back(list);
     }
     in.stages = ballast::paper::stage_times(records);
     for (const auto& s : sections) in.extra_sections.emplace_back(s);

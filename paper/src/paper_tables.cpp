@@ -1,5 +1,7 @@
 #include "ballast/paper/paper_tables.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -32,12 +34,21 @@ std::optional<double> ref_number(const nlohmann::json& j) {
   return j.is_number() ? std::optional<double>(j.get<double>()) : std::nullopt;
 }
 
-std::string display_name(const std::string& model) {
-  if (model == "calcite") return "Calcite";
-  if (model == "kieselkalk") return "Kieselkalk";
-  if (model == "calcite_hm") return "Calcite (Hertz-Mindlin)";
-  return model;
+std::string capitalised(std::string name) {
+  if (!name.empty()) name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+  return name;
 }
+
+std::string law_label(const std::string& law) {
+  if (law == "cdm") return "CDM";
+  if (law == "hertz_mindlin") return "Hertz-Mindlin";
+  return law;
+}
+
+std::string model_label(const Model& m) { return capitalised(m.ballast) + " (" + law_label(m.law) + ")"; }
+
+// The paper's sim columns are its CDM simulations; other laws have no published row there.
+bool is_paper_model(const Model& m, const nlohmann::json& ref) { return m.law == "cdm" && ref.contains(m.ballast); }
 
 std::string kn(double newton) {
   char buf[32];
@@ -63,11 +74,12 @@ void add_provenance(Table& t, const TableInputs& in, bool surrogate) {
                       "forces and paths are those of the reduced box.");
 }
 
-// The models compared with ballast recordings, in the paper's order (CDM first, then HM).
+// The models compared with ballast recordings, in the paper's order: the CDM per ballast, then the rest.
 std::vector<std::string> ordered_models(const Study& s) {
   std::vector<std::string> out;
   for (const auto& b : s.ballasts)
-    if (s.models.count(b)) out.push_back(b);
+    for (const auto& [name, m] : s.models)
+      if (m.ballast == b && m.law == "cdm") out.push_back(name);
   for (const auto& [name, m] : s.models)
     if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
   return out;
@@ -90,7 +102,7 @@ Table table1_materials(const TableInputs& in) {
   for (const std::string name : {"calcite", "kieselkalk", "steel"}) {
     const Material& m = in.study.material(name == "steel" ? in.study.box_material : name);
     const auto& r = ref.at(name);
-    Row row{{display_name(name == "steel" ? "steel box" : name)}, {}};
+    Row row{{name == "steel" ? std::string("steel box") : capitalised(name)}, {}};
     row.cells.push_back({m.young / 1e9, ref_number(r.at("young")), 0});
     row.cells.push_back({m.poisson, ref_number(r.at("poisson")), 2});
     row.cells.push_back({m.friction, ref_number(r.at("friction")), 2});
@@ -116,17 +128,16 @@ Table table2_compression(const TableInputs& in) {
     const nlohmann::json c = read_json(f);
     surrogate |= experiment_is_surrogate(c, f);
     const Model& m = in.study.models.at(model);
-    const bool is_paper_row = ref.contains(model);
     std::optional<double> exp_ref, sim_ref, err_ref;
-    if (is_paper_row) {
-      exp_ref = ref_number(ref[model].at("exp_B"));
-      sim_ref = ref_number(ref[model].at("sim_B"));
-      err_ref = ref_number(ref[model].at("rel_error_path"));
+    if (is_paper_model(m, ref)) {
+      exp_ref = ref_number(ref[m.ballast].at("exp_B"));
+      sim_ref = ref_number(ref[m.ballast].at("sim_B"));
+      err_ref = ref_number(ref[m.ballast].at("rel_error_path"));
     } else if (m.law == "hertz_mindlin" && m.ballast == "calcite") {
       exp_ref = ref_number(hm.at("exp_slope_B_kN_per_mm"));
       sim_ref = ref_number(hm.at("slope_B_kN_per_mm"));
     }
-    t.rows.push_back({{display_name(model)},
+    t.rows.push_back({{model_label(m)},
                       {{number_at(c, "/experiment_metrics/B_kN_per_mm", f), exp_ref, 0},
                        {number_at(c, "/simulation_metrics/B_kN_per_mm", f), sim_ref, 0},
                        {number_at(c, "/errors/eps_rel_vertical_path", f), err_ref, 5}}});
@@ -147,18 +158,19 @@ Table shear_table(const TableInputs& in, const std::string& id, const std::strin
   bool surrogate = false;
   const auto& ref = in.reference.at(ref_key);
   for (const std::string& model : ordered_models(in.study)) {
+    const Model& m = in.study.models.at(model);
     for (std::size_t i = 0; i < in.study.shear.normal_loads.size(); ++i) {
       const fs::path f = shear_comparison(in.results, model, i + 1);
       const nlohmann::json c = read_json(f);
       surrogate |= experiment_is_surrogate(c, f);
       std::optional<double> e, s, r;
       // The paper's rows are matched by position in the load programme (10, 20, 30 kN).
-      if (ref.contains(model) && i < ref[model].size()) {
-        e = ref_number(ref[model][i].at(ref_exp));
-        s = ref_number(ref[model][i].at(ref_sim));
-        r = ref_number(ref[model][i].at(ref_err));
+      if (is_paper_model(m, ref) && i < ref[m.ballast].size()) {
+        e = ref_number(ref[m.ballast][i].at(ref_exp));
+        s = ref_number(ref[m.ballast][i].at(ref_sim));
+        r = ref_number(ref[m.ballast][i].at(ref_err));
       }
-      t.rows.push_back({{display_name(model), kn(in.study.shear.normal_loads[i])},
+      t.rows.push_back({{model_label(m), kn(in.study.shear.normal_loads[i])},
                         {{number_at(c, "/experiment_metrics/" + metric, f), e, 1},
                          {number_at(c, "/simulation_metrics/" + metric, f), s, 1},
                          {number_at(c, "/errors/" + error, f), r, 2}}});

@@ -48,12 +48,12 @@ std::string seconds(double s) {
 std::vector<StageTime> stage_times(const std::vector<nlohmann::json>& records) {
   std::vector<StageTime> out;
   for (const auto& r : records) {
-    if (!r.contains("rule") || !r["rule"].is_string() || !r.contains("wall_seconds")) continue;
+    if (!r.contains("rule") || !r["rule"].is_string() || !r.contains("wall_s")) continue;
     const std::string rule = r["rule"].get<std::string>();
     auto it = std::find_if(out.begin(), out.end(), [&](const StageTime& s) { return s.rule == rule; });
     if (it == out.end()) it = out.insert(out.end(), StageTime{rule, 0, 0});
     it->jobs += 1;
-    it->wall_seconds += r["wall_seconds"].get<double>();
+    it->wall_seconds += r["wall_s"].get<double>();
   }
   return out;
 }

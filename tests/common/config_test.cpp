@@ -165,8 +165,8 @@ TEST(Config, ModelsReferToKnownMaterialsAndBallasts) {
   doc["models"]["calcite_hm"]["material"] = "basalt";
   expect_error(doc, {"/models/calcite_hm/material", "basalt"});
   doc = paper_json();
-  doc["models"]["calcite_hm"]["ballast"] = "calcite_hm";
-  expect_error(doc, {"/models/calcite_hm/ballast"});
+  doc["models"]["calcite_hm"]["ballast"] = "kieselkalk";
+  expect_error(doc, {"/models/calcite_hm/ballast", "<ballast>_<variant>"});
 }
 
 TEST(Config, InvalidJsonGivesLineAndColumn) {

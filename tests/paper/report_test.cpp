@@ -60,9 +60,9 @@ TEST_F(ReportTest, MissingFigureImageIsAnError) {
 }
 
 TEST(StageTimes, SummedPerRuleInFirstSeenOrder) {
-  const auto s = ballast::paper::stage_times({{{"rule", "simulate"}, {"wall_seconds", 10.0}},
-                                              {{"rule", "specimen"}, {"wall_seconds", 3.0}},
-                                              {{"rule", "simulate"}, {"wall_seconds", 2.5}}});
+  const auto s = ballast::paper::stage_times({{{"rule", "simulate"}, {"wall_s", 10.0}},
+                                              {{"rule", "specimen"}, {"wall_s", 3.0}},
+                                              {{"rule", "simulate"}, {"wall_s", 2.5}}});
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].rule, "simulate");
   EXPECT_EQ(s[0].jobs, 2);

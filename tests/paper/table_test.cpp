@@ -53,7 +53,7 @@ class TablesTest : public ::testing::Test {
 TEST_F(TablesTest, Table2CellsSitBesideThePaper) {
   const auto t = ballast::paper::table2_compression({reference(), study_, dir_});
   ASSERT_EQ(t.rows.size(), 3u);  // calcite, kieselkalk, calcite_hm
-  EXPECT_EQ(t.rows[0].keys[0], "Calcite");
+  EXPECT_EQ(t.rows[0].keys[0], "Calcite (CDM)");
   // Paper Table 2: Calcite sim B = 356 kN/mm; ours 350.4, so the difference is -5.6.
   ASSERT_TRUE(t.rows[0].cells[1].difference());
   EXPECT_DOUBLE_EQ(*t.rows[0].cells[1].difference(), 350.4 - 356.0);
@@ -61,7 +61,7 @@ TEST_F(TablesTest, Table2CellsSitBesideThePaper) {
   EXPECT_DOUBLE_EQ(*t.rows[2].cells[1].paper, 321.0);
   EXPECT_TRUE(t.all_cells_finite());
   const std::string md = ballast::paper::to_markdown(t);
-  EXPECT_NE(md.find("| Calcite | 346 | 346 | +0 | 350 | 356 | -6 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Calcite (CDM) | 346 | 346 | +0 | 350 | 356 | -6 |"), std::string::npos) << md;
   EXPECT_NE(md.find("SURROGATE"), std::string::npos);
 }
 
@@ -69,7 +69,7 @@ TEST_F(TablesTest, Table3MatchesRowsByLoadPosition) {
   const auto t = ballast::paper::table3_dilation({reference(), study_, dir_});
   ASSERT_EQ(t.rows.size(), 9u);
   // Paper Table 3, Kieselkalk at 10 kN: exp psi 26.9 deg.
-  EXPECT_EQ(t.rows[3].keys[0], "Kieselkalk");
+  EXPECT_EQ(t.rows[3].keys[0], "Kieselkalk (CDM)");
   EXPECT_EQ(t.rows[3].keys[1], "10 kN");
   EXPECT_DOUBLE_EQ(*t.rows[3].cells[0].paper, 26.9);
   EXPECT_DOUBLE_EQ(*t.rows[3].cells[0].ours, 21.0);
@@ -81,17 +81,17 @@ TEST_F(TablesTest, Table3MatchesRowsByLoadPosition) {
 }
 
 TEST_F(TablesTest, MissingComparisonNamesTheFile) {
-  fs::remove(ballast::paper::shear_comparison(dir_, "kieselkalk", 2));
+  fs::remove(ballast::paper::shear_comparison(dir_, "kieselkalk_cdm", 2));
   try {
     ballast::paper::table4_friction({reference(), study_, dir_});
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("kieselkalk/shear_2.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("kieselkalk_cdm/shear_2.json"), std::string::npos) << e.what();
   }
 }
 
 TEST_F(TablesTest, NullMetricIsNotFinite) {
-  write(ballast::paper::compression_comparison(dir_, "calcite"),
+  write(ballast::paper::compression_comparison(dir_, "calcite_cdm"),
         {{"experiment", (dir_ / "exp.h5").string()},
          {"experiment_metrics", {{"B_kN_per_mm", nullptr}}},
          {"simulation_metrics", {{"B_kN_per_mm", 350.4}}},

@@ -14,7 +14,7 @@ using namespace ballast::analysis::diagnosis;
 int main(int argc, char** argv) {
   CLI::App app{"Blind benchmark of the discrepancy diagnosis: plant each mechanism (and nothing) in concealed "
                "recordings, diagnose them blind, score against the hidden truth."};
-  std::string config = "config/paper.json", profile = "quick", patch_file, model = "calcite", work = "results/blind";
+  std::string config = "config/paper.json", profile = "quick", patch_file, model = "calcite_cdm", work = "results/blind";
   std::string cases_file, tests = "compression", report;
   std::vector<std::uint64_t> seeds = {1, 2, 3}, plant_seeds = {101, 102, 103};
   app.add_option("--config", config, "study configuration")->capture_default_str();

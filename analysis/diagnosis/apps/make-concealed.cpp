@@ -13,7 +13,7 @@ using namespace ballast::analysis::diagnosis;
 
 int main(int argc, char** argv) {
   CLI::App app{"Make concealed recordings with a hidden mechanism (issue 11, item 6)."};
-  std::string config = "config/paper.json", profile, patch_file, model = "calcite", mechanism, params = "{}";
+  std::string config = "config/paper.json", profile, patch_file, model = "calcite_cdm", mechanism, params = "{}";
   std::string out, truth, cache, tests = "compression";
   std::vector<std::uint64_t> seeds = {101, 102, 103};
   ConcealmentNoise noise;

@@ -28,7 +28,7 @@ TEST(DiagnosisBlind, ReducedBenchmark) {
   const nlohmann::json spec = read_json(src + "/analysis/diagnosis/blind-cases-tiny.json");
   BenchmarkSettings s;
   s.work = std::filesystem::temp_directory_path() / ("diagnosis-blind-" + std::to_string(getpid()));
-  s.base = model_variant(study, "calcite");
+  s.base = model_variant(study, "calcite_cdm");
   for (const auto& c : spec.at("cases"))
     s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object())});
   s.diagnosis.steps = spec.at("steps");

@@ -32,8 +32,8 @@ std::string build_report_markdown(const ReportInputs& in);
 // Writes report.md and index.html into in.out.
 void write_report(const ReportInputs& in);
 
-// Wall time per rule from the task runner's provenance records (JSON objects with "rule" and
-// "wall_seconds"), in the order the rules first appear.
+// Wall time per rule from the task runner's provenance records (`flow --provenance`: objects with
+// "rule" and "wall_s"), in the order the rules first appear.
 std::vector<StageTime> stage_times(const std::vector<nlohmann::json>& records);
 
 }  // namespace ballast::paper

@@ -80,34 +80,61 @@ void check_range(const std::string& mechanism, const MechanismParameter& p, doub
   throw ConfigError(msg.str());
 }
 
+namespace {
+
+void apply_one(ModelVariant& v, const std::string& name, const nlohmann::json& settings, const std::string& where) {
+  const std::string at = where + "." + name;
+  const Mechanism* m = nullptr;
+  try {
+    m = &find_mechanism(name);
+  } catch (const ConfigError& e) {
+    throw ConfigError(at + ": " + e.what());
+  }
+  if (!settings.is_object()) throw ConfigError(at + ": expected an object of parameters");
+  const std::vector<MechanismParameter> params = m->parameters(v);
+  std::vector<double> values;
+  for (const MechanismParameter& p : params)
+    values.push_back(settings.contains(p.name) ? parse_parameter(settings.at(p.name), p.dimension, at + "." + p.name)
+                                               : p.typical);
+  for (const auto& [key, value] : settings.items()) {
+    const bool known = std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.name == key; });
+    if (!known && key.rfind('_', 0) != 0) {
+      std::string names;
+      for (const auto& p : params) names += (names.empty() ? "" : ", ") + p.name;
+      throw ConfigError(at + "." + key + ": unknown parameter (known: " + names + ")");
+    }
+  }
+  try {
+    m->apply(v, values);
+  } catch (const ConfigError& e) {
+    throw ConfigError(at + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 void apply_mechanisms(ModelVariant& v, const nlohmann::json& block, const std::string& where) {
   if (!block.is_object()) throw ConfigError(where + ": expected an object of mechanisms");
-  for (const auto& [name, settings] : block.items()) {
-    const std::string at = where + "." + name;
-    const Mechanism* m = nullptr;
-    try {
-      m = &find_mechanism(name);
-    } catch (const ConfigError& e) {
-      throw ConfigError(at + ": " + e.what());
-    }
-    if (!settings.is_object()) throw ConfigError(at + ": expected an object of parameters");
-    const std::vector<MechanismParameter> params = m->parameters(v);
-    std::vector<double> values;
-    for (const MechanismParameter& p : params)
-      values.push_back(settings.contains(p.name) ? parse_parameter(settings.at(p.name), p.dimension, at + "." + p.name)
-                                                 : p.typical);
-    for (const auto& [key, value] : settings.items()) {
-      const bool known = std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.name == key; });
-      if (!known && key.rfind('_', 0) != 0) {
-        std::string names;
-        for (const auto& p : params) names += (names.empty() ? "" : ", ") + p.name;
-        throw ConfigError(at + "." + key + ": unknown parameter (known: " + names + ")");
+  // JSON objects have no order, and one mechanism may need another (creep acts on yielding
+  // contacts): apply in passes whatever applies, until all are on or none of the rest applies.
+  std::vector<std::string> pending;
+  for (const auto& [name, settings] : block.items()) pending.push_back(name);
+  while (!pending.empty()) {
+    const auto before = pending.size();
+    std::erase_if(pending, [&](const std::string& name) {
+      const Mechanism* m = nullptr;
+      try {
+        m = &find_mechanism(name);
+      } catch (const ConfigError&) {
+        return false;  // reported below, with its path
       }
-    }
-    try {
-      m->apply(v, values);
-    } catch (const ConfigError& e) {
-      throw ConfigError(at + ": " + e.what());
+      if (!m->applicable(v)) return false;
+      apply_one(v, name, block.at(name), where);
+      return true;
+    });
+    if (pending.size() == before) {
+      apply_one(v, pending.front(), block.at(pending.front()), where);  // throws, naming why
+      pending.erase(pending.begin());
     }
   }
 }

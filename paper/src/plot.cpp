@@ -166,11 +166,9 @@ std::string gnuplot_script(const FigureSpec& spec, const FigureData& data, const
   return g.str();
 }
 
-void draw_figure(const FigureSpec& spec, const FigureData& data, const fs::path& out) {
-  const fs::path dat = fs::path(out.string() + ".dat");
-  write_plot_data(spec, data, dat);
-  const std::string size_in = number(spec.width) + "in," + number(spec.height) + "in";
-  const std::string size_px = number(spec.width * 100) + "," + number(spec.height * 100);
+void render_png_and_svg(const ScriptMaker& script, double width_in, double height_in, const fs::path& out) {
+  const std::string size_in = number(width_in) + "in," + number(height_in) + "in";
+  const std::string size_px = number(width_in * 100) + "," + number(height_in * 100);
   struct Target {
     std::string ext, terminal;
   };
@@ -178,9 +176,9 @@ void draw_figure(const FigureSpec& spec, const FigureData& data, const fs::path&
                           Target{"svg", "svg size " + size_px + " dynamic font 'sans,9'"}}) {
     const fs::path final_path = fs::path(out.string() + "." + t.ext);
     write_atomically(final_path, [&](const fs::path& tmp) {
-      const fs::path script = fs::path(out.string() + "." + t.ext + ".gp");
-      write_text_atomically(script, gnuplot_script(spec, data, t.terminal, tmp.string(), dat.string()));
-      const std::string cmd = "gnuplot " + quote(script.string()) + " 2>&1";
+      const fs::path gp = fs::path(out.string() + "." + t.ext + ".gp");
+      write_text_atomically(gp, script(t.terminal, tmp.string()));
+      const std::string cmd = "gnuplot " + quote(gp.string()) + " 2>&1";
       FILE* pipe = ::popen(cmd.c_str(), "r");
       if (!pipe) throw std::runtime_error("cannot run gnuplot (is it installed? scripts/setup installs it)");
       std::string messages;
@@ -188,9 +186,19 @@ void draw_figure(const FigureSpec& spec, const FigureData& data, const fs::path&
       while (std::fgets(buf, sizeof buf, pipe)) messages += buf;
       const int status = ::pclose(pipe);
       if (status != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0)
-        throw std::runtime_error("gnuplot failed on " + script.string() + ":\n" + messages);
+        throw std::runtime_error("gnuplot failed on " + gp.string() + ":\n" + messages);
     });
   }
+}
+
+void draw_figure(const FigureSpec& spec, const FigureData& data, const fs::path& out) {
+  const fs::path dat = fs::path(out.string() + ".dat");
+  write_plot_data(spec, data, dat);
+  render_png_and_svg(
+      [&](const std::string& terminal, const std::string& output) {
+        return gnuplot_script(spec, data, terminal, output, dat.string());
+      },
+      spec.width, spec.height, out);
   nlohmann::json sidecar = {{"title", spec.title}, {"surrogate", data.any_surrogate()}, {"inputs", nlohmann::json::array()}};
   for (const auto& p : data.panels)
     for (const auto& s : p)

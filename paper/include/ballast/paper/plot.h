@@ -1,6 +1,7 @@
 #pragma once
 // Draws a FigureSpec with gnuplot into PNG and SVG, from results-schema recordings.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ FigureData load_figure_data(const FigureSpec& spec, const std::filesystem::path&
 std::string gnuplot_script(const FigureSpec& spec, const FigureData& data, const std::string& terminal,
                            const std::string& output, const std::string& data_file);
 void write_plot_data(const FigureSpec& spec, const FigureData& data, const std::filesystem::path& data_file);
+
+// Makes a gnuplot script for a terminal ("pngcairo ...", "svg ...") and an output file.
+using ScriptMaker = std::function<std::string(const std::string& terminal, const std::string& output)>;
+// Runs gnuplot twice, writing <out>.png and <out>.svg atomically (scripts beside them as <out>.<ext>.gp).
+void render_png_and_svg(const ScriptMaker& script, double width_in, double height_in,
+                        const std::filesystem::path& out);
 
 // Writes <out>.png, <out>.svg, <out>.dat, <out>.gp and <out>.json (inputs and the surrogate flag).
 void draw_figure(const FigureSpec& spec, const FigureData& data, const std::filesystem::path& out);

@@ -43,8 +43,10 @@ class PartFile : public BodySink {
       std::ifstream in(path_, std::ios::binary);
       std::vector<char> chunk(1 << 16);
       std::uint64_t left = resume_from;
-      while (left > 0 && in.read(chunk.data(), std::streamsize(std::min<std::uint64_t>(left, chunk.size()))))
-        md5_.update(chunk.data(), std::size_t(in.gcount())), left -= std::uint64_t(in.gcount());
+      while (left > 0 && in.read(chunk.data(), std::streamsize(std::min<std::uint64_t>(left, chunk.size())))) {
+        md5_.update(chunk.data(), std::size_t(in.gcount()));
+        left -= std::uint64_t(in.gcount());
+      }
       if (left > 0) throw DataError(path_.string() + ": cannot re-read the partial download");
     }
     file_ = std::fopen(path_.string().c_str(), resume_from > 0 ? "ab" : "wb");
@@ -52,13 +54,17 @@ class PartFile : public BodySink {
   }
   ~PartFile() override { close(); }
 
-  void begin(long status) override {
-    if (status == 206 || size_ == 0) return;
+  bool begin(long status) override {
+    if (status == 206 || size_ == 0) return true;
     // A full 200 answer to a range request: start over.
     file_ = std::freopen(path_.string().c_str(), "wb", file_);
-    if (!file_) throw DataError(path_.string() + ": cannot reopen for writing: " + std::strerror(errno));
+    if (!file_) {
+      write_errno_ = errno;
+      return false;
+    }
     md5_ = Md5();
     size_ = 0;
+    return true;
   }
   bool write(const char* bytes, std::size_t n) override {
     if (std::fwrite(bytes, 1, n, file_) != n) {

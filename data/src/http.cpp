@@ -78,8 +78,8 @@ std::size_t on_body(char* data, std::size_t size, std::size_t count, void* user)
     return n;
   }
   if (!t.begun) {
-    t.sink->begin(t.header_status);
     t.begun = true;
+    if (!t.sink->begin(t.header_status)) return 0;
   }
   if (!t.sink->write(data, n)) return 0;  // makes curl stop with CURLE_WRITE_ERROR
   t.result.body_bytes += n;
@@ -95,7 +95,10 @@ int on_progress(void* user, curl_off_t total, curl_off_t done, curl_off_t, curl_
 class StringSink : public BodySink {
  public:
   explicit StringSink(std::string& out) : out_(out) {}
-  void begin(long) override { out_.clear(); }
+  bool begin(long) override {
+    out_.clear();
+    return true;
+  }
   bool write(const char* bytes, std::size_t size) override {
     out_.append(bytes, size);
     return true;

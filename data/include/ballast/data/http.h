@@ -17,11 +17,12 @@ struct HttpOptions {
 };
 
 // Receives the body of a 2xx response. begin() is called once before the first bytes with the status
-// (206 for a honoured range request); write() returns false when the bytes could not be stored.
+// (206 for a honoured range request). begin() and write() return false when the bytes cannot be
+// stored; they run inside libcurl's callbacks and must not throw.
 class BodySink {
  public:
   virtual ~BodySink() = default;
-  virtual void begin(long status) = 0;
+  virtual bool begin(long status) = 0;
   virtual bool write(const char* bytes, std::size_t size) = 0;
 };
 

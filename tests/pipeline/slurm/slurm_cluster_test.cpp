@@ -146,7 +146,7 @@ rule slow:
 rule big:
     output: "big.txt"
     resources: mem_mb = 50
-    shell: "x=$(head -c 400M /dev/zero | tr '\\0' a); echo ${{#x}} > {output}"
+    shell: "x=$(head -c 400M /dev/zero | tr '\\0' a); sleep 5; echo ${{#x}} > {output}"
 )");
   auto t0 = std::chrono::steady_clock::now();
   FlowRun r = s.flow("--executor slurm -k --slurm-poll 1 all");
@@ -160,6 +160,7 @@ rule big:
   EXPECT_NE(r.err.find("ended TIMEOUT (TimeLimit): it ran past its time limit (asked for --time=1)"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("DUE TO TIME LIMIT"), std::string::npos) << r.err;
+  // slurmd samples memory every second (JobAcctGatherFrequency=task=1); the sleep holds 400 MB long enough.
   EXPECT_NE(r.err.find("error: job big failed: exit status 137"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("out of memory (asked for --mem=50M)"), std::string::npos) << r.err;
   EXPECT_GE(took, 60) << "SLURM's time limit is one minute";

@@ -18,21 +18,17 @@ TestPlan common_plan(const Study& study, TestKind kind) {
 }  // namespace
 
 nlohmann::json TestPlan::to_json() const {
-  nlohmann::json points = nlohmann::json::array();
-  for (const LoadPoint& p : plate.points()) points.push_back({p.time, p.force});
-  nlohmann::json j = {{"kind", ballast::to_string(kind)}, {"normal_load", normal_load}, {"plate", points},
-                      {"record_from", record_from}, {"end", end}, {"sample_interval", sample_interval},
+  nlohmann::json j = {{"kind", ballast::to_string(kind)}, {"normal_load", normal_load}, {"plate", plate.describe()},
+                      {"sample_interval", sample_interval},
                       {"servo", {{"gain", servo.gain}, {"integral_gain", servo.integral_gain},
-                                 {"max_speed", servo.max_speed}}},
+                                 {"max_speed", servo.max_speed}, {"max_inertial_number", servo.max_inertial_number}}},
                       {"rate_scale", rate_scale}};
-  if (shear)
-    j["shear"] = {{"direction", {shear->direction.x(), shear->direction.y(), shear->direction.z()}},
-                  {"speed", shear->speed}, {"start", shear->start}, {"ramp", shear->ramp}, {"stop", shear->stop}};
+  if (shear) j["shear"] = {{"path", shear->path}, {"speed", shear->speed}, {"ramp", shear->ramp}};
   return j;
 }
 
 ServoSettings servo_settings(const ballast::Simulation& config) {
-  return {config.servo.gain, config.servo.integral_gain, config.servo.max_speed};
+  return {config.servo.gain, config.servo.integral_gain, config.servo.max_speed, config.servo.max_inertial_number};
 }
 
 TestPlan compression_plan(const Study& study) {
@@ -47,7 +43,6 @@ TestPlan compression_plan(const Study& study) {
     const bool last = cycle + 1 == p.cycles;
     plan.plate.ramp_to(last ? 0.0 : p.unload_level, p.unloading_rate * scale).hold(p.unload_hold / scale);
   }
-  plan.end = plan.plate.end_time();
   return plan;
 }
 
@@ -59,10 +54,7 @@ TestPlan shear_plan(const Study& study, double normal_load) {
   plan.plate.ramp_to(normal_load, study.compression.loading_rate * scale)
       .hold(study.shear.consolidation_hold / scale);
   const double speed = study.shear.speed * scale;
-  plan.shear = VelocityRamp::covering(Vec3::UnitX(), study.shear.path, speed, plan.plate.end_time(),
-                                      2 * study.simulation.shear_ramp / speed);
-  plan.record_from = plan.shear->start;
-  plan.end = plan.shear->stop;
+  plan.shear = ShearMotion{study.shear.path, speed, 2 * study.simulation.shear_ramp / speed};
   return plan;
 }
 

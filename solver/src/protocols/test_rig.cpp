@@ -68,6 +68,20 @@ void add_sides(Simulation& sim, std::uint32_t group, std::uint32_t material, con
 
 }  // namespace
 
+RigSetup rig_setup(const Study& study, const Material& ballast, const std::string& law,
+                   const nlohmann::json& law_options) {
+  RigSetup s;
+  s.law = law;
+  s.law_options = law_options;
+  s.ballast = ballast;
+  s.box = study.material(study.box_material);
+  s.box_size = study.specimen.box;
+  s.lip = 2 * study.shear.path;
+  s.density_scale = study.simulation.density_scale;
+  s.time_step_safety = study.simulation.time_step_safety;
+  return s;
+}
+
 double Rig::specimen_height(const Simulation& sim) const {
   return plate_start + sim.wall_group(plate).displacement.z();
 }

@@ -1,6 +1,5 @@
 #include "ballast/dem/protocols/test_run.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -16,69 +15,110 @@ namespace ballast::dem {
 
 namespace {
 
-std::uint64_t steps_until(double time, double dt) {
-  return static_cast<std::uint64_t>(std::ceil(time / dt - 1e-9));
-}
+// Where a run stands beyond what the engine's snapshot holds.
+struct RunState {
+  bool shearing = false;
+  double shear_start = 0;              // s
+  std::uint64_t record_from = 0;       // step of the first sample
+  std::uint64_t end_step = 0;          // shear tests, once shearing
+  std::uint64_t last_sample = 0;       // step of the latest sample
+  bool recording = false;
+
+  nlohmann::json to_json() const {
+    return {{"shearing", shearing}, {"shear_start", shear_start}, {"record_from", record_from},
+            {"end_step", end_step}, {"last_sample", last_sample}, {"recording", recording}};
+  }
+  static RunState from_json(const nlohmann::json& j) {
+    RunState s;
+    s.shearing = j.at("shearing").get<bool>();
+    s.shear_start = j.at("shear_start").get<double>();
+    s.record_from = j.at("record_from").get<std::uint64_t>();
+    s.end_step = j.at("end_step").get<std::uint64_t>();
+    s.last_sample = j.at("last_sample").get<std::uint64_t>();
+    s.recording = j.at("recording").get<bool>();
+    return s;
+  }
+};
 
 class TestRun {
  public:
-  TestRun(Simulation sim, const Rig& rig, const TestPlan& plan, std::optional<Recorder> recorder)
-      : sim_(std::move(sim)), rig_(rig), plan_(plan), steps_(step_plan(plan, sim_.time_step())),
-        recorder_(std::move(recorder)) {
-    sim_.set_driver(rig_.plate, std::make_shared<ForceServo>(-Vec3::UnitZ(),
-                                                            std::make_shared<LoadSchedule>(plan_.plate), plan_.servo));
-    if (plan_.shear) sim_.set_driver(rig_.lower, std::make_shared<RampedVelocity>(*plan_.shear));
+  TestRun(Simulation sim, const Rig& rig, const TestPlan& plan, const RunState& state, std::optional<Recorder> recorder)
+      : sim_(std::move(sim)), rig_(rig), plan_(plan), state_(state), recorder_(std::move(recorder)) {
+    sample_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(plan_.sample_interval / sim_.time_step())));
+    const SpecimenScale scale{rig_.plate_area(), rig_.plate_start, rig_.particle_size, rig_.particle_density};
+    servo_ = std::make_shared<ForceServo>(-Vec3::UnitZ(), std::make_shared<LoadProgramme>(plan_.plate), plan_.servo, scale);
+    sim_.set_driver(rig_.plate, servo_);
+    if (state_.shearing) sim_.set_driver(rig_.lower, std::make_shared<RampedVelocity>(shear_profile()));
   }
 
-  Recording run(const RunControl& control) {
+  TestResult run(const RunControl& control) {
     using clock = std::chrono::steady_clock;
     const auto started = clock::now();
     const std::uint64_t first_step = sim_.step_count();
     auto last_report = started;
-    while (sim_.step_count() < steps_.end) {
-      if (!recorder_ && sim_.step_count() >= steps_.record_from) {
+    auto report = [&](clock::time_point now) {
+      last_report = now;
+      control.progress(progress(std::chrono::duration<double>(now - started).count(), sim_.step_count() - first_step));
+    };
+    while (true) {
+      if (!state_.recording && recording_starts()) {
+        state_.recording = true;
+        state_.record_from = sim_.step_count();
         recorder_.emplace(sim_, rig_, plan_.kind == TestKind::shear);
         sample(control);
       }
+      if (done()) break;
       sim_.step();
       const std::uint64_t step = sim_.step_count();
-      if (recorder_ && (step - steps_.record_from) % steps_.sample_every == 0) sample(control);
-      if (!control.checkpoint.empty() && control.checkpoint_every > 0 && step % control.checkpoint_every == 0 &&
-          step < steps_.end)
+      if (state_.recording && (step - state_.record_from) % sample_every_ == 0) sample(control);
+      if (plan_.shear && !state_.shearing && servo_->programme().finished()) start_shearing();
+      if (!control.checkpoint.empty() && control.checkpoint_every > 0 && step % control.checkpoint_every == 0)
         save(control.checkpoint);
       if (control.progress && (step & 255) == 0) {
         const auto now = clock::now();
-        if (std::chrono::duration<double>(now - last_report).count() >= control.progress_interval) {
-          last_report = now;
-          control.progress(progress(std::chrono::duration<double>(now - started).count(), step - first_step));
-        }
+        if (std::chrono::duration<double>(now - last_report).count() >= control.progress_interval) report(now);
       }
     }
-    if (!recorder_) {
-      recorder_.emplace(sim_, rig_, plan_.kind == TestKind::shear);
-      sample(control);
-    } else if ((steps_.end - steps_.record_from) % steps_.sample_every != 0) {
-      sample(control);  // the last state, when it is not a regular sample already
-    }
-    if (control.progress)
-      control.progress(progress(std::chrono::duration<double>(clock::now() - started).count(),
-                                sim_.step_count() - first_step));
-    return recorder_->recording();
+    if (state_.last_sample != sim_.step_count()) sample(control);
+    if (control.progress) report(clock::now());
+    return {recorder_->recording(), std::move(sim_)};
   }
 
   void save(const std::filesystem::path& path) const {
     const nlohmann::json user = {{"protocol", plan_.to_json()},
                                  {"rig", rig_.to_json()},
+                                 {"run", state_.to_json()},
                                  {"recorder", recorder_ ? recorder_->save() : nlohmann::json()}};
     write_atomically(path, [&](const std::filesystem::path& tmp) { sim_.save_snapshot(tmp, user); });
   }
 
  private:
+  bool recording_starts() const { return plan_.kind == TestKind::compression || state_.shearing; }
+
+  bool done() const {
+    if (plan_.kind == TestKind::compression) return servo_->programme().finished();
+    return state_.shearing && sim_.step_count() >= state_.end_step;
+  }
+
+  VelocityRamp shear_profile() const {
+    return VelocityRamp::covering(Vec3::UnitX(), plan_.shear->path, plan_.shear->speed, state_.shear_start,
+                                  plan_.shear->ramp);
+  }
+
+  void start_shearing() {
+    state_.shearing = true;
+    state_.shear_start = sim_.time();
+    const VelocityRamp profile = shear_profile();
+    state_.end_step = sim_.step_count() + static_cast<std::uint64_t>(std::ceil((profile.stop - profile.start) / sim_.time_step()));
+    sim_.set_driver(rig_.lower, std::make_shared<RampedVelocity>(profile));
+  }
+
   void sample(const RunControl& control) {
     recorder_->sample(sim_, rig_);
+    state_.last_sample = sim_.step_count();
     const double force = recorder_->normal_force().back();
-    if (!std::isfinite(force)) throw std::runtime_error("test stopped: the plate force is not finite at t = " +
-                                                        std::to_string(sim_.time()) + " s");
+    if (!std::isfinite(force))
+      throw std::runtime_error("test stopped: the plate force is not finite at t = " + std::to_string(sim_.time()) + " s");
     const Escape e = worst_escape(sim_, rig_);
     if (e.distance > 0) {
       std::ostringstream msg;
@@ -91,39 +131,37 @@ class TestRun {
 
   Progress progress(double elapsed, std::uint64_t steps_done) const {
     Progress p;
+    p.phase = state_.shearing ? "shearing" : "loading";
     p.time = sim_.time();
-    p.end = plan_.end;
+    if (state_.shearing) {
+      p.remaining = static_cast<double>(state_.end_step - std::min(state_.end_step, sim_.step_count())) * sim_.time_step();
+    } else {
+      p.remaining = servo_->programme().remaining_time();
+      if (plan_.shear) p.remaining += plan_.shear->ramp / 2 + plan_.shear->path / plan_.shear->speed;
+    }
     p.steps = sim_.step_count();
-    p.end_steps = steps_.end;
     p.elapsed = elapsed;
     p.steps_per_second = elapsed > 0 ? static_cast<double>(steps_done) / elapsed : 0.0;
-    p.eta = p.steps_per_second > 0 ? static_cast<double>(p.end_steps - p.steps) / p.steps_per_second : 0.0;
+    p.eta = p.steps_per_second > 0 ? p.remaining / sim_.time_step() / p.steps_per_second : 0.0;
     return p;
   }
 
   Simulation sim_;
   Rig rig_;
   TestPlan plan_;
-  StepPlan steps_;
+  RunState state_;
   std::optional<Recorder> recorder_;
+  std::uint64_t sample_every_ = 1;
+  std::shared_ptr<ForceServo> servo_;
 };
 
 }  // namespace
 
-StepPlan step_plan(const TestPlan& plan, double dt) {
-  if (!(dt > 0)) throw std::invalid_argument("test plan: the time step must be > 0");
-  StepPlan s;
-  s.record_from = steps_until(plan.record_from, dt);
-  s.sample_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(plan.sample_interval / dt)));
-  s.end = std::max(steps_until(plan.end, dt), s.record_from);
-  return s;
+TestResult run_test(RiggedTest test, const TestPlan& plan, const RunControl& control) {
+  return TestRun(std::move(test.sim), test.rig, plan, RunState{}, std::nullopt).run(control);
 }
 
-Recording run_test(RiggedTest test, const TestPlan& plan, const RunControl& control) {
-  return TestRun(std::move(test.sim), test.rig, plan, std::nullopt).run(control);
-}
-
-Recording resume_test(const std::filesystem::path& checkpoint, const TestPlan& plan, const RunControl& control) {
+TestResult resume_test(const std::filesystem::path& checkpoint, const TestPlan& plan, const RunControl& control) {
   nlohmann::json user;
   Simulation sim = Simulation::load_snapshot(checkpoint, &user);
   if (!user.contains("protocol") || user["protocol"] != plan.to_json())
@@ -131,7 +169,9 @@ Recording resume_test(const std::filesystem::path& checkpoint, const TestPlan& p
                                 ": the checkpoint was written for another test plan (delete it to start afresh)");
   std::optional<Recorder> recorder;
   if (!user.at("recorder").is_null()) recorder = Recorder::load(user["recorder"]);
-  return TestRun(std::move(sim), Rig::from_json(user.at("rig")), plan, std::move(recorder)).run(control);
+  return TestRun(std::move(sim), Rig::from_json(user.at("rig")), plan, RunState::from_json(user.at("run")),
+                 std::move(recorder))
+      .run(control);
 }
 
 }  // namespace ballast::dem

@@ -1,5 +1,5 @@
 #pragma once
-// What a test does over simulated time, from the study's configuration.
+// What a test does, from the study's configuration.
 //
 // Time scaling: the experiment's programme runs `loading_rate_scale` times faster: every duration
 // (holds, the sampling interval) is divided by it and every rate (force ramps, the shear speed)
@@ -17,20 +17,23 @@
 
 #include "ballast/config.h"
 #include "ballast/dem/control/force_servo.h"
-#include "ballast/dem/control/load_schedule.h"
-#include "ballast/dem/control/ramped_velocity.h"
+#include "ballast/dem/control/load_programme.h"
 #include "ballast/recording.h"
 
 namespace ballast::dem {
 
+struct ShearMotion {
+  double path = 0;   // m
+  double speed = 0;  // m/s, simulated
+  double ramp = 0;   // s, to reach the speed
+};
+
 struct TestPlan {
   TestKind kind = TestKind::compression;
   double normal_load = 0;               // N, shear tests only
-  LoadSchedule plate;                   // the plate's target force
-  std::optional<VelocityRamp> shear;    // the lower frame's motion
-  double record_from = 0;               // s
-  double end = 0;                       // s
-  double sample_interval = 0;           // s
+  LoadProgramme plate{{}};              // the plate's force programme
+  std::optional<ShearMotion> shear;     // the lower frame's motion once the programme is done
+  double sample_interval = 0;           // s, simulated
   ServoSettings servo;
   double rate_scale = 1;                // what the experiment's rates were multiplied by
 

@@ -35,6 +35,11 @@ struct RigSetup {
   double gravity = 9.81;                                 // m/s2, before density scaling
 };
 
+// The study's box, steel, time step and density scaling for a ballast material under a law; the
+// lips reach twice the shear path.
+RigSetup rig_setup(const Study& study, const Material& ballast, const std::string& law,
+                   const nlohmann::json& law_options = nlohmann::json::object());
+
 struct Rig {
   std::uint32_t plate = 0, upper = 0, lower = 0;  // wall groups
   Vec3 origin = Vec3::Zero();                     // m, the floor's corner at (x min, y min)

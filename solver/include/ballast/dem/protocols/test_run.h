@@ -1,9 +1,11 @@
 #pragma once
-// Runs a test plan on a rigged specimen: the plate under the force servo, the lower frame on its
-// velocity ramp, a sample every sample_interval (rounded to whole steps), a checkpoint every
-// checkpoint_every steps. Every decision is a function of the step counter, so a run resumed from
-// a checkpoint takes the same steps, samples and checkpoints as one that never stopped, and with
-// the engine's bit-for-bit snapshots it ends with the same recording.
+// Runs a test plan on a rigged specimen: the plate under the force servo and its load programme;
+// for a shear test, once the programme is done, the lower frame on its velocity ramp. A sample is
+// taken every sample_interval (rounded to whole steps) from the start of recording, and the last
+// state is always sampled; a checkpoint is written every checkpoint_every steps. Every decision
+// depends only on the simulation's state and step counter, so a run resumed from a checkpoint takes
+// the same steps, samples and checkpoints as one that never stopped, and (the engine's snapshots
+// being bit for bit) ends with the same recording.
 // A sphere centre found outside the box at a sample stops the run with an error naming it.
 #include <cstdint>
 #include <filesystem>
@@ -16,11 +18,13 @@
 namespace ballast::dem {
 
 struct Progress {
-  double time = 0, end = 0;                 // s, simulated
-  std::uint64_t steps = 0, end_steps = 0;
+  const char* phase = "";                   // "loading", "shearing"
+  double time = 0;                          // s, simulated so far
+  double remaining = 0;                     // s, simulated, nominal (the programme may wait longer)
+  std::uint64_t steps = 0;
   double elapsed = 0;                       // s of wall time since this process started the run
   double steps_per_second = 0;              // over `elapsed`
-  double eta = 0;                           // s of wall time left at that rate
+  double eta = 0;                           // s of wall time for `remaining` at that rate
 };
 
 struct RunControl {
@@ -32,16 +36,14 @@ struct RunControl {
   std::function<void(const Simulation&, const Rig&)> on_sample;
 };
 
-// The channels of the finished test (Recorder's; meta left to the caller).
-Recording run_test(RiggedTest test, const TestPlan& plan, const RunControl& control);
+struct TestResult {
+  Recording recording;   // channels only; meta is the caller's
+  Simulation final_state;
+};
+
+TestResult run_test(RiggedTest test, const TestPlan& plan, const RunControl& control);
 // Continues from a checkpoint that run_test (or resume_test) wrote; throws std::invalid_argument when
 // it was written under another plan.
-Recording resume_test(const std::filesystem::path& checkpoint, const TestPlan& plan, const RunControl& control);
-
-// Steps of the plan at time step dt: when recording starts, how often it samples, when it ends.
-struct StepPlan {
-  std::uint64_t record_from = 0, sample_every = 1, end = 0;
-};
-StepPlan step_plan(const TestPlan& plan, double dt);
+TestResult resume_test(const std::filesystem::path& checkpoint, const TestPlan& plan, const RunControl& control);
 
 }  // namespace ballast::dem

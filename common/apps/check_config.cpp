@@ -28,12 +28,15 @@ nlohmann::json restrict_to_model(const ballast::Study& s, const std::string& mod
 
 int main(int argc, char** argv) {
   CLI::App app{"Validate a study configuration (config/paper.json) and print it with a profile applied"};
-  std::string file = "config/paper.json", profile, model, output;
+  std::string file = "config/paper.json", profile, model, output, pointer;
   bool quiet = false;
   app.add_option("config", file, "configuration file")->capture_default_str();
   app.add_option("-p,--profile", profile, "profile to apply (e.g. full, quick)");
   app.add_option("-m,--model", model, "keep only what this model needs (its material, the box material, its ballast)");
   app.add_option("-o,--output", output, "write the resolved, profile-free configuration here instead of printing it");
+  app.add_option("-g,--get", pointer,
+                 "print one value of the resolved configuration by JSON pointer, e.g. /models/calcite_cdm/law "
+                 "(strings bare, anything else as compact JSON)");
   app.add_flag("-q,--quiet", quiet, "print nothing on success");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -41,6 +44,13 @@ int main(int argc, char** argv) {
     nlohmann::json out = model.empty() ? s.resolved : restrict_to_model(s, model);
     out["_profile"] = profile.empty() ? "full" : profile;
     ballast::parse_study(out, output.empty() ? file : output);  // what we write must load again
+    if (!pointer.empty()) {
+      const nlohmann::json::json_pointer ptr(pointer);
+      if (!out.contains(ptr)) throw ballast::ConfigError(file + ": " + pointer + ": no such value");
+      const auto& v = out.at(ptr);
+      std::cout << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
+      return 0;
+    }
     const std::string text = out.dump(2) + "\n";
     if (!output.empty()) ballast::write_text_atomically(output, text);
     else if (!quiet) std::cout << text;

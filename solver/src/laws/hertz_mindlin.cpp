@@ -44,13 +44,14 @@ HertzMindlin::Params HertzMindlin::parse(const nlohmann::json& j, const std::str
 PairConstants HertzMindlin::combine(const Material& a, const Material& b, double r0, const Params& p) {
   PairConstants c;
   const double ga = a.young / (2.0 * (1.0 + a.poisson)), gb = b.young / (2.0 * (1.0 + b.poisson));
-  const double g_mean = 0.5 * (ga + gb), nu_mean = 0.5 * (a.poisson + b.poisson);
   c.e_star = a.young * b.young /
              ((1.0 - a.poisson * a.poisson) * b.young + (1.0 - b.poisson * b.poisson) * a.young);
   c.g_star = 1.0 / ((2.0 - a.poisson) / ga + (2.0 - b.poisson) / gb);
   c.r0 = r0;
   c.kno = 4.0 / 3.0 * c.e_star * std::sqrt(r0);
-  c.kso = 2.0 * std::sqrt(4.0 * r0) * g_mean / (2.0 - nu_mean);
+  // YADE 2023.02a combines shear moduli as Mindlin does (8 G* sqrt(R)), not by the arithmetic means of
+  // older versions; the two agree for equal materials (tests/solver/laws/README.md, the YADE oracle).
+  c.kso = 8.0 * c.g_star * std::sqrt(r0);
   c.mu0 = std::min(a.friction, b.friction);
   if (p.restitution) {
     // Tsuji et al. (1992) as YADE writes it; cn = alpha sqrt(m) delta^(1/4) in evaluate().

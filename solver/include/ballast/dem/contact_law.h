@@ -26,7 +26,7 @@ using Vec3 = Eigen::Vector3d;
 struct PairConstants {
   double e_star = 0;     // Pa, 1/E* = (1-nu_a^2)/E_a + (1-nu_b^2)/E_b
   double g_star = 0;     // Pa, Mindlin: 1/G* = (2-nu_a)/G_a + (2-nu_b)/G_b
-  double kso = 0;        // N/m^1.5, YADE HM shear coefficient 4 sqrt(R*) G_mean/(2 - nu_mean)
+  double kso = 0;        // N/m^1.5, YADE HM shear coefficient 8 G* sqrt(R*)
   double kno = 0;        // N/m^1.5, (4/3) E* sqrt(R*)
   double r0 = 0;         // m, equivalent radius at creation
   double mu0 = 0;        // friction coefficient at zero stress dependence

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     BenchmarkSettings s;
     s.work = work;
     s.cache = std::filesystem::path(work) / "cache";
-    s.specimen_model = study.models.at(model).material;
+    s.specimen_model = model;
     s.base = model_variant(study, model);
     for (const auto& c : spec.at("cases"))
       s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object())});

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       if (!in) throw ConfigError(steps_file + ": cannot open");
       s.steps = nlohmann::json::parse(in);
     }
-    VariantRunner runner(study, study.models.at(model).material, cache);
+    VariantRunner runner(study, model, cache);
     const Diagnosis d = diagnose(runner, model_variant(study, model), read_recordings(recordings), s);
     std::fputs(d.words.c_str(), stdout);
     write_atomically(out, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << d.to_json().dump(2) << "\n"; });

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
       for (double load : study.shear.normal_loads) requests.push_back({TestKind::shear, load, 0});
     else if (tests != "compression")
       throw ConfigError("--tests: expected compression or all, got '" + tests + "'");
-    VariantRunner runner(study, study.models.at(model).material, cache);
+    VariantRunner runner(study, model, cache);
     const ConcealedCase c{mechanism.empty() ? "null" : mechanism, mechanism, nlohmann::json::parse(params)};
     make_concealed(runner, model_variant(study, model), c, noise, requests, out, truth);
     std::printf("make-concealed: %d simulations, recordings in %s\n", runner.simulations(), out.c_str());

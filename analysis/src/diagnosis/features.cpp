@@ -39,6 +39,18 @@ std::string load_key(double newtons) {
 
 }  // namespace
 
+FeatureSettings feature_settings(const Study& study) {
+  const std::vector<double>& levels = study.compression.levels;
+  if (levels.size() < 4) throw AnalysisError(study.file.string() + ": /compression/levels: need at least four levels");
+  FeatureSettings s;
+  s.compression.force_lo = levels[1];
+  s.compression.force_hi = levels[3];
+  s.compression.settlement_force = 0.5 * (levels[1] + levels[2]);
+  s.shear_path_end = study.shear.path;
+  s.shear = {study.shear.path / 2, study.shear.path * 5 / 6};
+  return s;
+}
+
 std::map<std::string, double> compression_features(const Recording& r, const FeatureSettings& s,
                                                    const std::string& name) {
   const ForcePathSeries series = force_path_of(r, name);

@@ -132,9 +132,10 @@ CurveErrors curve_errors(const std::vector<Recording>& measured, const std::vect
 Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const std::vector<Recording>& recordings,
                    const DiagnosisSettings& settings) {
   const std::vector<TestRequest> tests = tests_of(recordings);
-  const FeatureTable measured = feature_table(recordings, settings.features);
+  const FeatureSettings features = feature_settings(runner.study());
+  const FeatureTable measured = feature_table(recordings, features);
   const std::vector<Recording> base_runs = simulate(runner, base, tests, settings.seeds);
-  const FeatureTable base_features = feature_table(base_runs, settings.features);
+  const FeatureTable base_features = feature_table(base_runs, features);
 
   Diagnosis d;
   d.fitted = base;
@@ -153,7 +154,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
     dem::ModelVariant on = base;
     m->apply(on, step_values(*m, base, settings.steps));
     if (on == base) continue;  // already switched on at its typical values: nothing to learn
-    const FeatureTable f = feature_table(simulate(runner, on, tests, settings.seeds), settings.features);
+    const FeatureTable f = feature_table(simulate(runner, on, tests, settings.seeds), features);
     signatures.push_back(signature(m->name(), m->parameters(base).size(), d.residuals, base_features, f));
   }
   d.ranking = rank(d.residuals, signatures, settings.rank);
@@ -173,7 +174,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       return std::pair{on, v};
     };
     auto objective = [&](const std::vector<double>& x) {
-      const FeatureTable f = feature_table(simulate(runner, variant_at(x[0]).first, tests, settings.seeds), settings.features);
+      const FeatureTable f = feature_table(simulate(runner, variant_at(x[0]).first, tests, settings.seeds), features);
       return chi_square(on_keys(d.residuals, residuals(measured, f, settings.residuals)));
     };
     const double amplitude = std::clamp(best.amplitude, 0.05, 20.0);
@@ -191,7 +192,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
     d.refit = r;
     d.fitted = fitted;
     const std::vector<Recording> after = simulate(runner, fitted, tests, settings.seeds);
-    d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, settings.features), settings.residuals));
+    d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, features), settings.residuals));
     d.errors_after = curve_errors(recordings, after);
   }
   d.simulations = runner.simulations();

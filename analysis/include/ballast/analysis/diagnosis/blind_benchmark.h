@@ -13,7 +13,7 @@ namespace ballast::analysis::diagnosis {
 struct BenchmarkSettings {
   std::filesystem::path work;              // <work>/<case>/recordings, truth.json, diagnosis.json
   std::filesystem::path cache;             // simulation cache ("" for none)
-  std::string specimen_model = "calcite";
+  std::string specimen_model = "calcite_cdm";  // the study's model whose recipe makes the specimens
   dem::ModelVariant base;                  // the model the diagnosis starts from (and the plant's base)
   std::vector<ConcealedCase> cases;
   std::vector<TestRequest> tests;          // which tests the recordings hold
@@ -37,7 +37,7 @@ struct BenchmarkResult {
 
 BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& settings);
 
-// The study's model as a variant (material and law), e.g. "calcite" or "calcite_hm".
+// The study's model as a variant (material and law), e.g. "calcite_cdm" or "calcite_hm".
 dem::ModelVariant model_variant(const Study& study, const std::string& model);
 
 }  // namespace ballast::analysis::diagnosis

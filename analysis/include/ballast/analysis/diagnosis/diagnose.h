@@ -9,7 +9,8 @@
 //      logarithm, from the amplitude the ranking fitted), stopping when the chi-square improves by
 //      less than the scatter (1) per step;
 //   4. the paper's Eq. 1 errors of the medians before and after.
-// The recordings' metadata are not read beyond test kind, ballast and normal load.
+// The recordings' metadata are not read beyond test kind, ballast and normal load; the features'
+// windows come from the runner's study (feature_settings).
 #include <map>
 #include <optional>
 #include <string>
@@ -29,7 +30,6 @@ struct DiagnosisSettings {
   // Sensitivity steps in place of the mechanisms' typical values, {"frame_compliance": {"compliance":
   // 1e-7}}: a numerical choice for a rig of another scale, not knowledge of the data.
   nlohmann::json steps = nlohmann::json::object();
-  FeatureSettings features;
   ResidualSettings residuals;
   RankSettings rank;
   MinimiseSettings refit{1.0, 8};

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "ballast/analysis/compression_metrics.h"
+#include "ballast/config.h"
 #include "ballast/analysis/shear_metrics.h"
 #include "ballast/recording.h"
 
@@ -32,6 +33,11 @@ struct FeatureSettings {
   ShearWindow shear;                // psi's and phi's window
   double shear_path_end = 30e-3;    // m, the planned shear path
 };
+
+// The windows of the study's programme, as analyse --study derives them: B between the second and
+// fourth level, settlement midway between the second and third, psi and phi over 1/2 to 5/6 of the
+// planned shear path (for the paper exactly 15-25 kN, 17.5 kN, 15-25 mm).
+FeatureSettings feature_settings(const Study& study);
 
 // One value per feature name (see above) for one test. Throws AnalysisError naming `name`.
 std::map<std::string, double> compression_features(const Recording& r, const FeatureSettings& s, const std::string& name);

@@ -204,32 +204,34 @@ void SlurmExecutor::settle(std::map<std::size_t, Active>::iterator it, const std
                            const std::optional<TaskStatus>& status) {
   Active& a = it->second;
   auto now = Clock::now();
-  bool ended = slurm && is_terminal(slurm->state);
   bool success = status && status->exit_status == 0;
-  std::string slurm_output = read_text(output_path(a));
-  OutcomeFacts facts{slurm, status, slurm_output, a.slurm_id, a.requests, a.cancelled_at.has_value()};
-  bool decided = success || (ended && status);
-  if (!decided && ended && slurm->state != "COMPLETED" && slurm->state != "FAILED") decided = true;
-  if (!decided && ended && classify(facts).exit_status == 137) decided = true;  // no status file to wait for
-  if (!decided && (ended || !slurm)) {
-    // Ended without a status file, or no longer listed: the file may still be on its way (NFS).
-    if (!a.unresolved_since) a.unresolved_since = now;
-    decided = now - *a.unresolved_since >= std::chrono::duration<double>(opt_.status_wait_s);
-  }
-  if (!decided && slurm && !ended) a.unresolved_since.reset();
-  if (!decided && a.cancelled_at && now - *a.cancelled_at >= std::chrono::duration<double>(opt_.cancel_wait_s)) {
+  if (!success && slurm && !is_terminal(slurm->state)) {  // queued or running
+    a.unresolved_since.reset();
+    if (!a.cancelled_at || now - *a.cancelled_at < std::chrono::duration<double>(opt_.cancel_wait_s)) return;
     finish(a.job, 130, 0,
            "flow: cancelled SLURM job " + a.slurm_id + " (scancel), but SLURM did not confirm that it ended; check squeue\n");
-  } else if (decided) {
-    Outcome o = classify(facts);
-    double wall = status ? status->elapsed_s : slurm && slurm->elapsed_s >= 0 ? slurm->elapsed_s : 0;
-    std::string note;
-    if (!o.summary.empty()) note += "flow: " + o.summary + "\n";
-    if (!slurm_output.empty()) note += "flow: SLURM's output for job " + a.slurm_id + ":\n" + slurm_output;
-    finish(a.job, o.exit_status, wall, note);
-  } else {
+    forget(it);
     return;
   }
+  std::string slurm_output = read_text(output_path(a));
+  Outcome o = classify({slurm, status, slurm_output, a.slurm_id, a.requests, a.cancelled_at.has_value()});
+  // Ended without a status file, or no longer listed: the file may still be on its way (NFS
+  // attribute caches), unless SLURM's verdict does not depend on it.
+  bool verdict_needs_status = !slurm || slurm->state == "COMPLETED" || (slurm->state == "FAILED" && o.exit_status != 137);
+  if (!status && verdict_needs_status) {
+    if (!a.unresolved_since) a.unresolved_since = now;
+    if (now - *a.unresolved_since < std::chrono::duration<double>(opt_.status_wait_s)) return;
+  }
+  double wall = status ? status->elapsed_s : slurm && slurm->elapsed_s >= 0 ? slurm->elapsed_s : 0;
+  std::string note;
+  if (!o.summary.empty()) note += "flow: " + o.summary + "\n";
+  if (!slurm_output.empty()) note += "flow: SLURM's output for job " + a.slurm_id + ":\n" + slurm_output;
+  finish(a.job, o.exit_status, wall, note);
+  forget(it);
+}
+
+void SlurmExecutor::forget(std::map<std::size_t, Active>::iterator it) {
+  const Active& a = it->second;
   std::error_code ec;
   fs::remove(status_path(a), ec);
   fs::remove(output_path(a), ec);

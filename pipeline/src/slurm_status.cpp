@@ -134,6 +134,7 @@ Outcome classify(const OutcomeFacts& f) {
       if (f.status->exit_status == 0) return {0, ""};
       return {f.status->exit_status, who + where + ": the command exited with status " + std::to_string(f.status->exit_status)};
     }
+    if (f.cancelled_by_flow) return {130, who + ": cancelled by flow"};
     return {255, who + ": SLURM no longer lists the job and it left no status file; the node may have failed, "
                      "or the job was purged before flow saw it end (check sacct or the slurmctld log)"};
   }

@@ -59,6 +59,7 @@ class SlurmExecutor final : public Executor {
   void poll();
   void settle(std::map<std::size_t, Active>::iterator it, const std::optional<SlurmJobState>& slurm,
               const std::optional<TaskStatus>& status);
+  void forget(std::map<std::size_t, Active>::iterator it);  // its files, and its submission's when it was the last
   void finish(const ExecJob& job, int exit_status, double wall_s, const std::string& note);
   bool pause(Clock::time_point until);  // sleeps; false when a stop signal arrived
   std::string status_path(const Active& a) const;

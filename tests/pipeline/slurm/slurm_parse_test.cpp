@@ -126,6 +126,9 @@ TEST(SlurmClassify, EachWayAJobCanEndHasItsOwnStatusAndWords) {
 
   f.slurm.reset();
   EXPECT_EQ(classify(f).exit_status, 255);
+  f.cancelled_by_flow = true;
+  EXPECT_EQ(classify(f).exit_status, 130) << "cancelled, then purged by SLURM";
+  f.cancelled_by_flow = false;
   f.status = three;
   EXPECT_EQ(classify(f).exit_status, 3);
 }

@@ -263,7 +263,7 @@ void Simulation::integrate() {
   const Vec3 g = gravity_;
   const bool damp_gravity = damp_gravity_;
   const auto n = static_cast<std::ptrdiff_t>(clumps_.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_bodies)
+#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().bodies)
   for (std::ptrdiff_t c = 0; c < n; ++c) {
     const Vec3 x0 = clumps_.position[c];
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();

@@ -72,7 +72,7 @@ struct Candidate {
 // threads' lists in thread order keeps the order without a global sort.
 std::vector<Candidate> sphere_candidates(const Spheres& s, const Grid& g, double skin) {
   const std::size_t n = s.size();
-  const int threads = static_cast<std::ptrdiff_t>(n) >= min_parallel_bodies ? omp_get_max_threads() : 1;
+  const int threads = static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().bodies ? omp_get_max_threads() : 1;
   std::vector<std::vector<Candidate>> parts(threads);
 #pragma omp parallel num_threads(threads)
   {
@@ -147,7 +147,7 @@ double largest_sphere_displacement(const Spheres& s, const NeighbourReference& r
   if (ref.sphere_position.size() != s.size()) return std::numeric_limits<double>::infinity();
   double d2 = 0;
   const auto n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for reduction(max : d2) schedule(static) if (n >= min_parallel_pairs)
+#pragma omp parallel for reduction(max : d2) schedule(static) if (n >= parallel_thresholds().pairs)
   for (std::ptrdiff_t k = 0; k < n; ++k) d2 = std::max(d2, (s.position[k] - ref.sphere_position[k]).squaredNorm());
   return std::sqrt(d2);
 }

@@ -11,11 +11,11 @@
 namespace ballast::dem {
 namespace {
 
-// Runs the scene and returns the number of sphere contacts seen, summed over every 100th step.
+// Runs the scene and returns the number of sphere contacts seen, summed over every 10th step.
 std::size_t run_counting(Simulation& sim, int steps) {
   std::size_t seen = 0;
-  for (int k = 0; k < steps; k += 100) {
-    sim.run(100);
+  for (int k = 0; k < steps; k += 10) {
+    sim.run(10);
     seen += sim.contact_statistics().sphere_contacts;
   }
   return seen;
@@ -34,32 +34,36 @@ void expect_identical(const Simulation& a, const Simulation& b) {
 }
 
 TEST(SolverDeterminism, OneAndTwoThreadsGiveTheSameBits) {
+  // Every loop runs in parallel however small (the thresholds only save overhead).
+  const ParallelThresholds saved_thresholds = parallel_thresholds();
+  parallel_thresholds() = ParallelThresholds{0, 0};
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
-  // 6 x 6 x 8 clumps: 864 spheres and ~2500 listed pairs, enough for the loops to run in parallel.
-  Simulation one = testing::shaken_box(6, 8, 5e-4);
-  run_counting(one, 4000);
+  Simulation one = testing::shaking_pile(1e-3);
+  run_counting(one, 2000);
   omp_set_num_threads(2);
-  Simulation two = testing::shaken_box(6, 8, 5e-4);
-  const std::size_t seen = run_counting(two, 4000);
-  Simulation again = testing::shaken_box(6, 8, 5e-4);
-  run_counting(again, 4000);
+  Simulation two = testing::shaking_pile(1e-3);
+  const std::size_t seen = run_counting(two, 2000);
+  Simulation again = testing::shaking_pile(1e-3);
+  run_counting(again, 2000);
   omp_set_num_threads(saved);
-  EXPECT_GT(two.sphere_pairs().size(), static_cast<std::size_t>(min_parallel_pairs));
-  EXPECT_GT(seen, 500u);  // the run had real collisions
+  parallel_thresholds() = saved_thresholds;
+  EXPECT_GT(seen, 20000u);  // ~150 contacts in each of 200 samples
   expect_identical(one, two);
   expect_identical(two, again);
 }
 
 TEST(SolverDeterminism, ListRebuildsDoNotChangeTheRun) {
-  // A skin of 20 um forces a rebuild every few steps, one of 3 mm almost never: history carried
+  // A skin of 2 um forces frequent rebuilds, one of 3 mm almost none: history carried
   // over at every rebuild gives the same bits.
-  Simulation often = testing::shaken_box(4, 4, 2e-5);
+  Simulation often = testing::shaking_pile(2e-6);
+  const std::uint64_t before = often.list_builds();
   const std::size_t seen = run_counting(often, 4000);
-  Simulation rarely = testing::shaken_box(4, 4, 3e-3);
+  Simulation rarely = testing::shaking_pile(3e-3);
   run_counting(rarely, 4000);
-  EXPECT_GT(often.list_builds(), 10 * rarely.list_builds());
-  EXPECT_GT(seen, 200u);
+  EXPECT_GT(often.list_builds() - before, 1000u);
+  EXPECT_LT(rarely.list_builds() - before, 100u);
+  EXPECT_GT(seen, 40000u);  // ~150 contacts in each of 400 samples
   expect_identical(often, rarely);
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // Small scenes shared by the core tests.
 #include <array>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
 #include <cstdint>
 #include <random>
 
@@ -33,31 +36,51 @@ inline void add_box(Simulation& sim, double side, std::uint32_t steel) {
     }
 }
 
-// Paper clumps on a lattice in the box, turned and thrown at random (fixed seed), under gravity:
-// within a few thousand steps they collide with each other and the walls.
-inline Simulation shaken_box(int per_side, int layers, double skin, const std::string& law = "hertz_mindlin") {
-  Simulation sim(law);
+// Paper clumps on a lattice in a box of per_side lattice cells (0.4 mm between the spheres that bound
+// them about their centres of mass, radius 13.63 mm), turned at random (fixed seed), falling under
+// 100 g with numerical damping 0.5: within a few thousand steps they pile up on the floor.
+inline Simulation lattice_drop(int per_side, int layers, double skin) {
+  Simulation sim("hertz_mindlin");
   const auto calcite_id = sim.add_material(calcite());
   const auto steel_id = sim.add_material(steel());
-  const double spacing = 0.027, side = per_side * spacing;
-  add_box(sim, side, steel_id);
+  const double spacing = 2 * 13.63e-3 + 0.4e-3;
+  add_box(sim, per_side * spacing, steel_id);
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const auto centres = paper_clump_centres();
   for (int k = 0; k < layers; ++k)
     for (int j = 0; j < per_side; ++j)
       for (int i = 0; i < per_side; ++i) {
-        const Vec3 at((i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing + 0.002);
+        const Vec3 at((i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing);
         const Quat q = Quat(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized());
         std::array<Vec3, 3> world;
-        for (int m = 0; m < 3; ++m) world[m] = at + q * (centres[m] - Vec3(6.5e-3, 3.5e-3, 0));
-        const BodyMotion motion{.velocity = Vec3(u(rng), u(rng), u(rng)),
-                                .angular_velocity = 50.0 * Vec3(u(rng), u(rng), u(rng))};
-        sim.add_clump(world, paper_clump_radii, calcite_id, motion);
+        // The template's centre of mass is at (5.174, 1.771, 0) mm (volumes 343 : 195.1 : 125).
+        for (int m = 0; m < 3; ++m) world[m] = at + q * (centres[m] - Vec3(5.174e-3, 1.771e-3, 0));
+        sim.add_clump(world, paper_clump_radii, calcite_id);
       }
-  sim.set_gravity(Vec3(0, 0, -9.81));
   sim.set_skin(skin);
   sim.set_time_step(2e-6);
+  sim.set_gravity(Vec3(0, 0, -100 * 9.81));
+  sim.set_numerical_damping(0.5);
+  return sim;
+}
+
+// 144 clumps (6 x 6 x 4) after 10000 steps of lattice_drop: a pile, still settling and shaking
+// under 100 g, with 150-250 contacts that keep forming and breaking, so that every path of the
+// engine runs. Built once per test program and kept as a snapshot.
+inline Simulation shaking_pile(double skin) {
+  struct Cache {
+    std::filesystem::path file;
+    Cache() : file(std::filesystem::temp_directory_path() / ("ballast_pile_" + std::to_string(::getpid()) + ".h5")) {
+      Simulation sim = lattice_drop(6, 4, 1e-3);
+      sim.run(10000);
+      sim.save_snapshot(file);
+    }
+    ~Cache() { std::filesystem::remove(file); }
+  };
+  static const Cache cache;
+  Simulation sim = Simulation::load_snapshot(cache.file);
+  sim.set_skin(skin);
   return sim;
 }
 

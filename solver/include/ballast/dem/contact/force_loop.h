@@ -95,7 +95,7 @@ template <class Law>
 void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) const {
   const Spheres& s = ctx.spheres;
   const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_pairs)
+#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const std::uint32_t i = pl.first[p], j = pl.second[p];
     ContactState& st = pl.state[p];
@@ -135,7 +135,7 @@ template <class Law>
 void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const {
   const Spheres& s = ctx.spheres;
   const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_pairs)
+#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const PlacedWall& w = ctx.walls[pl.first[p]];
     const std::uint32_t k = pl.second[p];

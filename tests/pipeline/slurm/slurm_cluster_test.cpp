@@ -42,10 +42,10 @@ class LoopbackCluster : public ::testing::Test {
     std::error_code ec;
     fs::remove_all(dir_, ec);
   }
-  // squeue lines "id|name|cpus|memory|time limit|state" for every job the cluster has seen.
+  // squeue lines "id|name|cpus|memory|time limit|state|comment|" for every job the cluster has seen.
   std::string jobs() const {
     return run_process({"squeue", "--noheader", "--array", "--states=all",
-                        "--Format=JobArrayID:|,Name:|,cpus-per-task:|,MinMemory:|,TimeLimit:|,State:|"},
+                        "--Format=JobArrayID:|,Name:|,cpus-per-task:|,MinMemory:|,TimeLimit:|,State:|,Comment:|"},
                        30s)
         .out;
   }
@@ -94,7 +94,9 @@ TEST_F(LoopbackCluster, SmallWorkflowThroughSlurmEqualsALocalRun) {
   setup(remote, kWorkflow);
   FlowRun l = local.flow("-j2");
   ASSERT_EQ(l.rc, 0) << l.err;
-  FlowRun r = remote.flow("--executor slurm --slurm-poll 0.5 --slurm-array-min 3");
+  remote.write("slurm.json", R"({"default": {"partition": "debug"}, "rules": {"table": {"flags": ["--comment=per-rule"]}}})");
+  FlowRun r = remote.flow("--executor slurm --slurm-config slurm.json --slurm-flag=--comment=everywhere --slurm-poll 0.5 "
+                          "--slurm-array-min 3");
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.err.find("submitted 6 jobs of rule sim as SLURM array job"), std::string::npos) << r.err;
 
@@ -113,10 +115,12 @@ TEST_F(LoopbackCluster, SmallWorkflowThroughSlurmEqualsALocalRun) {
       EXPECT_EQ(rp[key][field], rec[field]) << key << " " << field;
   }
 
-  // What SLURM was asked for: names that identify rule and wildcards, threads, memory, time.
+  // What SLURM was asked for: names that identify rule and wildcards, threads, memory, time, and
+  // the flags given globally and per rule (sbatch keeps the last --comment).
   std::string listed = jobs();
-  EXPECT_NE(listed.find("|sim[6 jobs]|2|200M|5:00|COMPLETED|"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("|sim[6 jobs]|2|200M|5:00|COMPLETED|everywhere|"), std::string::npos) << listed;
   EXPECT_NE(listed.find("|table[b=K]|1|"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("|COMPLETED|per-rule|"), std::string::npos) << listed;
   EXPECT_TRUE(fs::is_empty(remote.dir() / ".flow/slurm")) << "nothing left behind";
 
   FlowRun again = remote.flow("--executor slurm");

@@ -1,6 +1,7 @@
 #include "ballast/analysis/diagnosis/nelder_mead.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ballast/analysis/error.h"
 
@@ -41,7 +42,10 @@ Minimum nelder_mead(const std::function<double(const std::vector<double>&)>& f, 
   auto by_value = [](const Vertex& a, const Vertex& b) { return a.f < b.f; };
   while (true) {
     std::sort(simplex.begin(), simplex.end(), by_value);
-    if (simplex.back().f - simplex.front().f < settings.tolerance) {
+    double spread = 0;
+    for (const Vertex& v : simplex)
+      for (std::size_t i = 0; i < x0.size(); ++i) spread = std::max(spread, std::abs(v.x[i] - simplex.front().x[i]));
+    if (simplex.back().f - simplex.front().f < settings.tolerance && spread <= settings.x_tolerance) {
       out.converged = true;
       break;
     }

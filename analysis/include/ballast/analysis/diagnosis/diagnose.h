@@ -6,8 +6,8 @@
 //      (common specimens, so the signature is the mechanism's and not the specimens'), and rank
 //      (attribution.h);
 //   3. if there is a finding, refit the best mechanism's main parameter (Nelder-Mead in its
-//      logarithm, from the amplitude the ranking fitted), stopping when the chi-square improves by
-//      less than the scatter (1) per step;
+//      logarithm, from the amplitude the ranking fitted), stopping when the simplex's chi-squares
+//      agree within the scatter (1) and its vertices within 10 % of the parameter;
 //   4. the paper's Eq. 1 errors of the medians before and after.
 // The recordings' metadata are not read beyond test kind, ballast and normal load; the features'
 // windows come from the runner's study (feature_settings).
@@ -32,7 +32,8 @@ struct DiagnosisSettings {
   nlohmann::json steps = nlohmann::json::object();
   ResidualSettings residuals;
   RankSettings rank;
-  MinimiseSettings refit{1.0, 8};
+  // A chi-square of 1 (the scatter) and a tenth of the main parameter's logarithm (10 %).
+  MinimiseSettings refit{1.0, 0.1, 10};
   bool refit_enabled = true;
 };
 

@@ -62,11 +62,15 @@ SlurmExecutor::SlurmExecutor(SlurmOptions options, SlurmClient& client, const st
 
 SlurmExecutor::~SlurmExecutor() {
   // Only reached with jobs in flight when the runner gave up by an exception: leave nothing queued.
-  std::vector<std::string> ids;
-  for (const auto& [id, a] : active_)
-    if (std::find(ids.begin(), ids.end(), a.base_id) == ids.end()) ids.push_back(a.base_id);
-  if (!ids.empty()) client_.cancel(ids);
+  if (auto ids = base_ids(false); !ids.empty()) client_.cancel(ids);
   ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
+}
+
+std::vector<std::string> SlurmExecutor::base_ids(bool only_uncancelled) const {
+  std::set<std::string> ids;
+  for (const auto& [id, a] : active_)
+    if (!only_uncancelled || !a.cancelled_at) ids.insert(a.base_id);
+  return {ids.begin(), ids.end()};
 }
 
 void SlurmExecutor::cancel_leftovers() {
@@ -112,6 +116,10 @@ void SlurmExecutor::submit_queued() {
 }
 
 void SlurmExecutor::submit(std::vector<Queued>& group, std::size_t begin, std::size_t end, bool as_array) {
+  if (interrupted_) {  // Ctrl-C while an earlier sbatch was retried
+    for (std::size_t i = begin; i < end; ++i) not_submitted(group[i].job);
+    return;
+  }
   std::size_t n = end - begin;
   std::string dir = submit_root_ + "/" + std::to_string(static_cast<long long>(unix_now())) + "-" +
                     std::to_string(::getpid()) + "-" + std::to_string(submissions_++);
@@ -166,14 +174,11 @@ void SlurmExecutor::submit(std::vector<Queued>& group, std::size_t begin, std::s
 }
 
 void SlurmExecutor::poll() {
-  std::vector<std::string> ids;
-  for (const auto& [id, a] : active_)
-    if (std::find(ids.begin(), ids.end(), a.base_id) == ids.end()) ids.push_back(a.base_id);
-  auto listed = client_.queue(ids);
+  auto listed = client_.queue(base_ids(false));
   if (!listed) {
     if (failed_polls_++ % 10 == 0 && notify_)
-      notify_("flow: warning: squeue failed; the jobs' status files are still checked, SLURM is asked again in " +
-              std::to_string(opt_.poll_s) + " s");
+      notify_("flow: warning: squeue failed; the jobs' status files are still read, and SLURM is asked again "
+              "at the next poll");
   } else {
     failed_polls_ = 0;
   }
@@ -181,12 +186,11 @@ void SlurmExecutor::poll() {
   if (listed)
     for (auto& s : *listed) by_id[s.id] = s;
   if (listed) {
-    std::vector<std::string> unlisted;
+    std::set<std::string> unlisted;
     for (const auto& [id, a] : active_)
-      if (!by_id.count(a.slurm_id) && std::find(unlisted.begin(), unlisted.end(), a.base_id) == unlisted.end())
-        unlisted.push_back(a.base_id);
+      if (!by_id.count(a.slurm_id)) unlisted.insert(a.base_id);
     if (!unlisted.empty())
-      if (auto acct = client_.accounting(unlisted))
+      if (auto acct = client_.accounting({unlisted.begin(), unlisted.end()}))
         for (auto& s : *acct) by_id.emplace(s.id, s);
   }
   for (auto it = active_.begin(); it != active_.end();) {
@@ -242,6 +246,11 @@ void SlurmExecutor::forget(std::map<std::size_t, Active>::iterator it) {
   active_.erase(it);
 }
 
+void SlurmExecutor::not_submitted(const ExecJob& job) {
+  std::ofstream(job.log_path, std::ios::binary | std::ios::trunc) << "flow: not submitted to SLURM: flow was interrupted\n";
+  finish(job, 130, 0, "");
+}
+
 void SlurmExecutor::finish(const ExecJob& job, int exit_status, double wall_s, const std::string& note) {
   if (!note.empty()) append_to_log(job.log_path, note);
   ExecResult r;
@@ -279,19 +288,13 @@ std::vector<ExecResult> SlurmExecutor::wait(std::chrono::milliseconds timeout) {
 }
 
 void SlurmExecutor::cancel_all() {
-  for (auto& q : queued_) {
-    std::ofstream(q.job.log_path, std::ios::binary | std::ios::trunc) << "flow: not submitted to SLURM: flow was interrupted\n";
-    finish(q.job, 130, 0, "");
-  }
+  for (auto& q : queued_) not_submitted(q.job);
   queued_.clear();
-  std::vector<std::string> ids;
-  auto now = Clock::now();
-  for (auto& [id, a] : active_) {
-    if (a.cancelled_at) continue;
-    a.cancelled_at = now;
-    if (std::find(ids.begin(), ids.end(), a.base_id) == ids.end()) ids.push_back(a.base_id);
-  }
+  std::vector<std::string> ids = base_ids(true);
   if (ids.empty()) return;
+  auto now = Clock::now();
+  for (auto& [id, a] : active_)
+    if (!a.cancelled_at) a.cancelled_at = now;
   std::string error = client_.cancel(ids);
   if (!error.empty() && notify_) notify_("flow: warning: " + error + "; cancel the jobs yourself: scancel " + joined(ids));
   next_poll_ = now;

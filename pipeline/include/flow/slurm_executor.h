@@ -53,6 +53,7 @@ class SlurmExecutor final : public Executor {
     std::optional<Clock::time_point> cancelled_at;
   };
 
+  std::vector<std::string> base_ids(bool only_uncancelled) const;  // job ids, an array's once
   void cancel_leftovers();
   void submit_queued();
   void submit(std::vector<Queued>& group, std::size_t begin, std::size_t end, bool as_array);
@@ -61,6 +62,7 @@ class SlurmExecutor final : public Executor {
               const std::optional<TaskStatus>& status);
   void forget(std::map<std::size_t, Active>::iterator it);  // its files, and its submission's when it was the last
   void finish(const ExecJob& job, int exit_status, double wall_s, const std::string& note);
+  void not_submitted(const ExecJob& job);
   bool pause(Clock::time_point until);  // sleeps; false when a stop signal arrived
   std::string status_path(const Active& a) const;
   std::string output_path(const Active& a) const;

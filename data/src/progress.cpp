@@ -26,14 +26,23 @@ void ProgressBar::update(std::uint64_t done, std::uint64_t total) {
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0 ? double(done) / elapsed : 0;
-  std::string line = "\r" + label_ + "  ";
+  // Appending throughout: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+  std::string line = "\r";
+  line += label_;
+  line += "  ";
   if (total > 0) {
     const double fraction = std::min(1.0, double(done) / double(total));
     const int width = 30, filled = int(fraction * width);
-    line += "[" + std::string(filled, '#') + std::string(width - filled, ' ') + "] ";
+    line += '[';
+    line += std::string(filled, '#');
+    line += std::string(width - filled, ' ');
+    line += "] ";
     char pct[16];
     std::snprintf(pct, sizeof pct, "%3.0f%%  ", 100 * fraction);
-    line += pct + human_bytes(double(done)) + " / " + human_bytes(double(total));
+    line += pct;
+    line += human_bytes(double(done));
+    line += " / ";
+    line += human_bytes(double(total));
     if (rate > 0) {
       char eta[32];
       std::snprintf(eta, sizeof eta, "  ETA %.0f s", double(total - std::min(done, total)) / rate);

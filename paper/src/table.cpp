@@ -15,7 +15,12 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-std::string signed_fixed(double v, int digits) { return (v >= 0 ? "+" : "") + fixed(v, digits); }
+// Appending, not "literal" + string: GCC 12 warns falsely (-Wrestrict) on the latter.
+std::string signed_fixed(double v, int digits) {
+  std::string out = v >= 0 ? "+" : "";
+  out += fixed(v, digits);
+  return out;
+}
 
 std::string opt(const std::optional<double>& v, int digits) { return v ? fixed(*v, digits) : ""; }
 

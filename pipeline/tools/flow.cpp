@@ -149,7 +149,9 @@ int run(const Args& a) {
     std::unique_ptr<flow::Executor> executor;
     if (a.executor == "slurm")
       executor = std::make_unique<flow::SlurmExecutor>(slurm_options(a), slurm_cli, state_dir,
-                                                       [&](const std::string& m) { progress.message(m); });
+                                                       [&](const std::string& m) {
+                                                         if (!a.quiet) progress.message(m);
+                                                       });
     else executor = std::make_unique<flow::LocalExecutor>();
     result = flow::run_build(wf, graph, plan, journal, hashes, disk, *executor, progress, options);
   }

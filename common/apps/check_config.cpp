@@ -9,14 +9,15 @@
 
 namespace {
 
-// The resolved configuration restricted to one model: its material, the box material, its ballast.
+// The resolved configuration restricted to one model: its material, its ballast, the box material.
 nlohmann::json restrict_to_model(const ballast::Study& s, const std::string& model) {
   auto it = s.models.find(model);
   if (it == s.models.end()) throw ballast::ConfigError(s.file.string() + ": /models: no model '" + model + "'");
   const ballast::Model& m = it->second;
   nlohmann::json j = s.resolved;
   nlohmann::json materials = nlohmann::json::object();
-  for (const std::string& name : {m.material, s.box_material}) materials[name] = j["materials"][name];
+  // The ballast is itself a material of the study (validation checks it), so it stays too.
+  for (const std::string& name : {m.material, m.ballast, s.box_material}) materials[name] = j["materials"][name];
   j["materials"] = materials;
   j["models"] = {{model, j["models"][model]}};
   j["ballasts"] = {m.ballast};

@@ -120,13 +120,17 @@ void write_hdf5(const Recording& rec, const std::filesystem::path& path) {
     // Creation order is tracked so channels read back in the order they were written.
     Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
     H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+    // No object time stamps: equal recordings give equal bytes, which the runner's early cutoff needs.
+    H5Pset_obj_track_times(gcpl.get(), 0);
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_obj_track_times(dcpl.get(), 0);
     Handle group(H5Gcreate2(root, "channels", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
     if (!group.ok()) fail(path, "cannot create group 'channels'");
     for (const Channel& c : rec.channels()) {
       const hsize_t n = c.values.size();
       Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-      Handle ds(H5Dcreate2(group.get(), c.name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                           H5P_DEFAULT, H5P_DEFAULT),
+      Handle ds(H5Dcreate2(group.get(), c.name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
+                           H5P_DEFAULT),
                 H5Dclose);
       if (!ds.ok() || (n > 0 && H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                                          c.values.data()) < 0))

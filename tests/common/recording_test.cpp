@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +48,19 @@ TEST(Recording, Hdf5RoundTripIsBitwise) {
     EXPECT_EQ(std::memcmp(back.channels()[c].values.data(), r.channels()[c].values.data(), 4 * sizeof(double)), 0);
   }
   EXPECT_FALSE(fs::exists("roundtrip.h5.tmp." + std::to_string(::getpid())));
+}
+
+TEST(Recording, EqualRecordingsGiveEqualBytes) {
+  // Written a second apart: without HDF5's object time stamps the files are identical, so a job that
+  // reruns and writes the same recording lets the task runner skip its dependants.
+  ballast::write_hdf5(sample(), "bytes_a.h5");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  ballast::write_hdf5(sample(), "bytes_b.h5");
+  const auto read = [](const char* p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(read("bytes_a.h5"), read("bytes_b.h5"));
 }
 
 TEST(Recording, SchemaChannelsNeedTheirSIUnit) {

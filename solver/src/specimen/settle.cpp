@@ -18,10 +18,11 @@ double moving_mass(const Simulation& sim) {
 
 void validate(const SettleSettings& s) {
   if (!(s.friction >= 0) || !(s.damping >= 0 && s.damping < 1) || !(s.energy_ratio > 0) ||
-      !(s.clump_size > 0) || !(s.min_time >= 0) || !(s.max_time > s.min_time) || s.check_every == 0)
+      !(s.clump_size > 0) || !(s.min_time >= 0) || !(s.hold >= 0) || !(s.max_time > s.min_time + s.hold) ||
+      s.check_every == 0)
     throw std::invalid_argument(
-        "settle: needs friction >= 0, damping in [0, 1), energy ratio > 0, clump size > 0, "
-        "0 <= min time < max time and check_every > 0");
+        "settle: needs friction >= 0, damping in [0, 1), energy ratio > 0, clump size > 0, min time >= 0, "
+        "hold >= 0, max time > min time + hold and check_every > 0");
 }
 
 // Halfway at the free-fall time, then the decades of energy still to lose.
@@ -46,14 +47,18 @@ SettleResult settle(Simulation& sim, const SettleSettings& settings, const Progr
   SettleResult r;
   r.threshold = settings.energy_ratio * moving_mass(sim) * sim.gravity().norm() * settings.clump_size;
   const double start = sim.time();
-  double peak = 0;
+  double peak = 0, below_since = -1;
   for (;;) {
     sim.run(settings.check_every);
     r.steps += settings.check_every;
     r.time = sim.time() - start;
     r.kinetic_energy = sim.kinetic_energy();
     peak = std::max(peak, r.kinetic_energy);
-    r.settled = r.time >= settings.min_time && r.kinetic_energy <= r.threshold;
+    if (r.kinetic_energy > r.threshold || r.time < settings.min_time)
+      below_since = -1;
+    else if (below_since < 0)
+      below_since = r.time;
+    r.settled = below_since >= 0 && r.time - below_since >= settings.hold;
     const bool give_up = r.time >= settings.max_time;
     if (progress) {
       std::ostringstream status;

@@ -18,6 +18,9 @@ struct SettleSettings {
   double energy_ratio = 1e-4;
   double clump_size = 0;       // m, d above
   double min_time = 0;         // s, not settled before (the cloud's free-fall time: it starts at rest)
+  // s, the energy must stay below the threshold this long: a clump at the top of a bounce has no
+  // kinetic energy for an instant; 20 ms is the flight time of a bounce 0.5 mm high.
+  double hold = 0.02;
   double max_time = 0;         // s, give up after
   std::uint64_t check_every = 100;  // steps between energy checks
 };

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   try {
     const ballast::Study s = ballast::load_study(file, profile);
     nlohmann::json out = model.empty() ? s.resolved : restrict_to_model(s, model);
-    out["_profile"] = profile.empty() ? "full" : profile;
+    if (!profile.empty()) out["workflow"]["profile"] = profile;
     ballast::parse_study(out, output.empty() ? file : output);  // what we write must load again
     if (!pointer.empty()) {
       const nlohmann::json::json_pointer ptr(pointer);

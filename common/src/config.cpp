@@ -371,7 +371,9 @@ Study parse_study(const nlohmann::json& doc, const std::string& source, const st
       for (const auto& [name, patch] : doc["profiles"].items())
         if (!name.starts_with("_")) needed.insert(name);
     for (const std::string& name : needed) reps.integer(name, 1);
-    s.repeats = static_cast<int>(reps.integer(profile.empty() ? "full" : profile, 1));
+    // Without a profile argument the file's own workflow.profile is in use (check-config writes the
+    // profile it resolved there).
+    s.repeats = static_cast<int>(reps.integer(profile.empty() ? default_profile : profile, 1));
     reps.finish();
     w.finish();
   }

@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
               << std::setprecision(1) << std::fixed << info.wall_time << " s (processor " << info.cpu_time << " s)"
               << std::endl;
     return 0;
+  } catch (const ballast::dem::TemplateError& e) {
+    std::cerr << "make-specimen: " << config << ": /clump/spheres: " << e.what() << std::endl;
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "make-specimen: " << e.what() << std::endl;
     return 1;

@@ -9,6 +9,12 @@ add_library(ballast_solver_archive STATIC ${BALLAST_SOLVER_SOURCES})
 target_include_directories(ballast_solver_archive PUBLIC include PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(ballast_solver_archive PUBLIC ballast_common Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE ${HDF5_C_LIBRARIES} ballast_warnings)
+# The contact and integration loops are the run time of every simulation; built for this machine's
+# vector units (AVX-512 and FMA here) they run faster. Off for binaries that must run elsewhere.
+option(BALLAST_SOLVER_NATIVE "Build the DEM engine for the build machine's CPU (-march=native)" ON)
+if(BALLAST_SOLVER_NATIVE)
+  target_compile_options(ballast_solver_archive PRIVATE -march=native -ffp-contract=fast)
+endif()
 # Laws register themselves from static initialisers in files nothing else references; a plain
 # archive would let the linker drop them, so every consumer links the archive whole.
 add_library(ballast_solver INTERFACE)

@@ -60,6 +60,7 @@ std::uint32_t Simulation::add_clump(std::span<const Vec3> centres, std::span<con
   clumps_.velocity.push_back(motion.velocity);
   clumps_.orientation.push_back(q);
   clumps_.principal_inertia.push_back(shape.principal_inertia);
+  clumps_.inverse_inertia.push_back(shape.principal_inertia.cwiseInverse());
   clumps_.mass.push_back(shape.mass);
   clumps_.first_sphere.push_back(static_cast<std::uint32_t>(spheres_.size()));
   clumps_.sphere_count.push_back(static_cast<std::uint32_t>(centres.size()));
@@ -87,8 +88,7 @@ std::uint32_t Simulation::add_clump(std::span<const Vec3> centres, std::span<con
 namespace {
 
 // Rewrites the member spheres of one clump from its rigid-body state.
-void place_members(const Clumps& c, std::uint32_t id, Spheres& s) {
-  const Eigen::Matrix3d rot = c.orientation[id].toRotationMatrix();
+void place_members(const Clumps& c, std::uint32_t id, const Eigen::Matrix3d& rot, Spheres& s) {
   const std::uint32_t end = c.first_sphere[id] + c.sphere_count[id];
   for (std::uint32_t m = c.first_sphere[id]; m < end; ++m) {
     const Vec3 arm = rot * s.body_offset[m];
@@ -96,6 +96,20 @@ void place_members(const Clumps& c, std::uint32_t id, Spheres& s) {
     s.velocity[m] = c.velocity[id] + c.angular_velocity[id].cross(arm);
     s.angular_velocity[m] = c.angular_velocity[id];
   }
+}
+
+// The same, returning the members' largest squared displacement from where the lists were built.
+double place_members(const Clumps& c, std::uint32_t id, const Eigen::Matrix3d& rot, Spheres& s,
+                     const std::vector<Vec3>& reference) {
+  place_members(c, id, rot, s);
+  double d2 = 0;
+  const std::uint32_t end = c.first_sphere[id] + c.sphere_count[id];
+  for (std::uint32_t m = c.first_sphere[id]; m < end; ++m) d2 = std::max(d2, (s.position[m] - reference[m]).squaredNorm());
+  return d2;
+}
+
+void place_members(const Clumps& c, std::uint32_t id, Spheres& s) {
+  place_members(c, id, c.orientation[id].toRotationMatrix(), s);
 }
 
 }  // namespace
@@ -232,6 +246,7 @@ void Simulation::rebuild() {
       spheres_, placed, groups_, skin(), [this](std::uint32_t i, std::uint32_t j) { return sphere_pair_type(i, j); },
       [this](std::uint32_t w, std::uint32_t s) { return wall_pair_type(w, s); }, lists_);
   lists_dirty_ = false;
+  sphere_drift_ = 0;
 }
 
 void Simulation::sum_wall_groups() {
@@ -262,53 +277,83 @@ void Simulation::integrate() {
   const double dt = dt_, lambda = damping_;
   const Vec3 g = gravity_;
   const bool damp_gravity = damp_gravity_;
-  const auto n = static_cast<std::ptrdiff_t>(clumps_.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().bodies)
-  for (std::ptrdiff_t c = 0; c < n; ++c) {
-    const Vec3 x0 = clumps_.position[c];
-    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-    const std::uint32_t end = clumps_.first_sphere[c] + clumps_.sphere_count[c];
-    for (std::uint32_t s = clumps_.first_sphere[c]; s < end; ++s) {
-      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-      for (std::uint32_t p = inc.first_begin[s]; p < inc.first_begin[s + 1]; ++p) {
-        f += sp.force[p];
-        t += sp.torque_first[p];
+  constexpr std::size_t batch = rotation_batch;
+  const std::size_t n = clumps_.size();
+  const auto chunks = static_cast<std::ptrdiff_t>((n + batch - 1) / batch);
+  const std::ptrdiff_t threshold = (parallel_thresholds().bodies + batch - 1) / batch;
+  const std::vector<Vec3>& reference = lists_.reference.sphere_position;
+  double drift2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : drift2) if (chunks >= threshold)
+  for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
+    const std::size_t c0 = static_cast<std::size_t>(chunk) * batch, c1 = std::min(n, c0 + batch);
+    bool all_dynamic = true;
+    for (std::size_t c = c0; c < c1; ++c) {
+      const Vec3& x0 = clumps_.position[c];
+      Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+      const std::uint32_t end = clumps_.first_sphere[c] + clumps_.sphere_count[c];
+      for (std::uint32_t s = clumps_.first_sphere[c]; s < end; ++s) {
+        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+        for (std::uint32_t p = inc.first_begin[s]; p < inc.first_begin[s + 1]; ++p) {
+          f += sp.force[p];
+          t += sp.torque_first[p];
+        }
+        for (std::uint32_t q = inc.second_begin[s]; q < inc.second_begin[s + 1]; ++q) {
+          const std::uint32_t p = inc.second_pairs[q];
+          f -= sp.force[p];
+          t += sp.torque_second[p];
+        }
+        for (std::uint32_t p = inc.wall_begin[s]; p < inc.wall_begin[s + 1]; ++p) {
+          f -= wp.force[p];
+          t += wp.torque_second[p];
+        }
+        force += f;
+        torque += t + (spheres_.position[s] - x0).cross(f);
       }
-      for (std::uint32_t q = inc.second_begin[s]; q < inc.second_begin[s + 1]; ++q) {
-        const std::uint32_t p = inc.second_pairs[q];
-        f -= sp.force[p];
-        t += sp.torque_second[p];
+      const double mass = clumps_.mass[c];
+      clumps_.force[c] = force + mass * g;
+      clumps_.torque[c] = torque;
+      if (!clumps_.dynamic[c]) {
+        all_dynamic = false;
+        continue;
       }
-      for (std::uint32_t p = inc.wall_begin[s]; p < inc.wall_begin[s + 1]; ++p) {
-        f -= wp.force[p];
-        t += wp.torque_second[p];
-      }
-      force += f;
-      torque += t + (spheres_.position[s] - x0).cross(f);
-    }
-    const double mass = clumps_.mass[c];
-    clumps_.force[c] = force + mass * g;
-    clumps_.torque[c] = torque;
-    if (clumps_.dynamic[c]) {
       Vec3 a = damp_gravity ? Vec3(force / mass + g) : Vec3(force / mass);
       if (lambda > 0) damp_acceleration(a, clumps_.velocity[c], dt, lambda);
       if (!damp_gravity) a += g;
       clumps_.velocity[c] += dt * a;
       if (lambda > 0) damp_torque(torque, clumps_.angular_velocity[c], lambda);
       clumps_.angular_momentum[c] += dt * torque;
-      clumps_.angular_velocity[c] =
-          free_rotation(clumps_.orientation[c], clumps_.angular_momentum[c], clumps_.principal_inertia[c], dt);
-    } else {
-      kinematic_rotation(clumps_.orientation[c], clumps_.angular_velocity[c], dt);
     }
-    clumps_.position[c] = x0 + dt * clumps_.velocity[c];
-    place_members(clumps_, static_cast<std::uint32_t>(c), spheres_);
+    double rotation[9 * batch];
+    if (all_dynamic && c1 - c0 == batch) {
+      free_rotation<batch>(clumps_.orientation[c0].coeffs().data(), clumps_.angular_momentum[c0].data(),
+                           clumps_.inverse_inertia[c0].data(), dt, rotation, clumps_.angular_velocity[c0].data());
+    } else {
+      for (std::size_t c = c0; c < c1; ++c) {
+        double* r = rotation + 9 * (c - c0);
+        if (clumps_.dynamic[c]) {
+          free_rotation<1>(clumps_.orientation[c].coeffs().data(), clumps_.angular_momentum[c].data(),
+                           clumps_.inverse_inertia[c].data(), dt, r, clumps_.angular_velocity[c].data());
+        } else {
+          kinematic_rotation(clumps_.orientation[c], clumps_.angular_velocity[c], dt);
+          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> as_matrix(r);
+          as_matrix = clumps_.orientation[c].toRotationMatrix();
+        }
+      }
+    }
+    for (std::size_t c = c0; c < c1; ++c) {
+      clumps_.position[c] += dt * clumps_.velocity[c];
+      const Eigen::Matrix3d rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation + 9 * (c - c0));
+      drift2 = std::max(drift2, place_members(clumps_, static_cast<std::uint32_t>(c), rot, spheres_, reference));
+    }
   }
+  sphere_drift_ = std::sqrt(drift2);
 }
 
 void Simulation::step() {
   if (!(dt_ > 0)) throw std::logic_error("Simulation::step: set a time step first");
-  if (lists_dirty_ || lists_stale(spheres_, groups_, lists_, skin())) rebuild();
+  if (!lists_dirty_ && sphere_drift_ < 0) sphere_drift_ = largest_sphere_displacement(spheres_, lists_.reference);
+  if (lists_dirty_ || sphere_drift_ > 0.5 * skin() || largest_group_displacement(groups_, lists_.reference) > 0.5 * skin())
+    rebuild();
   const std::vector<PlacedWall> placed = placed_walls();
   const ForceContext ctx{spheres_, placed, table_.constants(), dt_};
   law_->sphere_pairs(ctx, lists_.spheres);

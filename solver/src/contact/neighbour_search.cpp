@@ -160,12 +160,6 @@ double largest_group_displacement(std::span<const WallGroup> groups, const Neigh
   return d;
 }
 
-bool lists_stale(const Spheres& spheres, std::span<const WallGroup> groups, const NeighbourLists& lists,
-                 double skin) {
-  return largest_sphere_displacement(spheres, lists.reference) > 0.5 * skin ||
-         largest_group_displacement(groups, lists.reference) > 0.5 * skin;
-}
-
 Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t n) {
   Incidence inc;
   inc.first_begin.assign(n + 1, 0);

@@ -202,7 +202,8 @@ struct SnapshotAccess {
     });
   }
 
-  static Simulation load(const std::filesystem::path& path, nlohmann::json* user) {
+  static Simulation load(const std::filesystem::path& path, nlohmann::json* user, const std::string& law,
+                         const nlohmann::json& law_options) {
     const h5::File f = h5::File::open(path);
     nlohmann::json meta;
     try {
@@ -216,7 +217,8 @@ struct SnapshotAccess {
       throw std::runtime_error(path.string() + ": snapshot version " + std::to_string(meta.value("version", 0)) +
                                ", this program reads version " + std::to_string(kVersion));
     try {
-      Simulation s(meta.at("law").get<std::string>(), meta.at("law_options"));
+      Simulation s = law.empty() ? Simulation(meta.at("law").get<std::string>(), meta.at("law_options"))
+                                 : Simulation(law, law_options);
       for (const auto& m : meta.at("materials")) s.materials_.push_back(material_from(m));
       for (const auto& k : meta.value("pair_keys", nlohmann::json::array())) {
         const auto m1 = k.at(0).get<std::uint32_t>(), m2 = k.at(1).get<std::uint32_t>();
@@ -247,6 +249,8 @@ struct SnapshotAccess {
       c.angular_momentum = vec3s(f, "clumps/angular_momentum", m);
       c.angular_velocity = vec3s(f, "clumps/angular_velocity", m);
       c.principal_inertia = vec3s(f, "clumps/principal_inertia", m);
+      c.inverse_inertia.resize(m);
+      for (std::size_t k = 0; k < m; ++k) c.inverse_inertia[k] = c.principal_inertia[k].cwiseInverse();
       c.mass = f.doubles("clumps/mass", m, 1);
       c.first_sphere = f.u32("clumps/first_sphere", m);
       c.sphere_count = f.u32("clumps/sphere_count", m);
@@ -313,8 +317,9 @@ void Simulation::save_snapshot(const std::filesystem::path& path, const nlohmann
   SnapshotAccess::save(*this, path, user);
 }
 
-Simulation Simulation::load_snapshot(const std::filesystem::path& path, nlohmann::json* user) {
-  return SnapshotAccess::load(path, user);
+Simulation Simulation::load_snapshot(const std::filesystem::path& path, nlohmann::json* user, const std::string& law,
+                                     const nlohmann::json& law_options) {
+  return SnapshotAccess::load(path, user, law, law_options);
 }
 
 }  // namespace ballast::dem

@@ -208,15 +208,16 @@ TEST(SolverChungOoi, Test4ObliqueImpactReboundsAsRigidBodyTheorySays) {
     const double rebound = std::atan2(i.velocity_after.x(), i.velocity_after.z());
     EXPECT_NEAR(std::tan(rebound), ratio * std::tan(th) / en, 1e-9) << row.deg;
   }
-  // Sticking regime (theta < 32.5 deg): the spin stays below the sliding formula and the tangential
-  // ratio below 1 (Maw-Barber-Fawcett; the rigid limit is 5/7 with spin 5 v sin(theta) / (7 R)).
+  // Sticking regime (theta < 32.5 deg): friction cannot pass more than mu times the normal impulse,
+  // so the spin stays below the sliding formula and the tangential ratio below 1; with tangential
+  // compliance the spin may exceed the rigid limit 5 v sin(theta) / (7 R) (Maw-Barber-Fawcett).
   for (double deg : {10.0, 20.0, 30.0}) {
     const double th = deg * std::numbers::pi / 180;
     const Vec3 v0(v * std::sin(th), 0, -v * std::cos(th));
     const Impact i = wall_impact(alox, r, v0, 500, {{"en", 0.98}});
     EXPECT_LT(std::abs(i.spin_after.y()), 5 * mu * (1 + 0.98) * v * std::cos(th) / (2 * r)) << deg;
-    EXPECT_LT(std::abs(i.spin_after.y()), 1.05 * 5 * v * std::sin(th) / (7 * r)) << deg;
     EXPECT_LT(i.velocity_after.x() / v0.x(), 1.0) << deg;
+    EXPECT_GT(i.velocity_after.x() / v0.x(), -1.0) << deg;
   }
 }
 

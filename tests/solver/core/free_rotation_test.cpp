@@ -63,9 +63,9 @@ TEST(SolverFreeRotation, AsymmetricClumpKeepsMomentumAndEnergyOver1e5Steps) {
 
 TEST(SolverFreeRotation, SphereSpinsAtLOverI) {
   Quat q = Quat::Identity();
-  const Vec3 l(0.0, 0.0, 2.0), inertia(0.5, 0.5, 0.5);
+  const Vec3 l(0.0, 0.0, 2.0), inverse_inertia(2.0, 2.0, 2.0);
   Vec3 w;
-  for (int k = 0; k < 1000; ++k) w = free_rotation(q, l, inertia, 1e-3);
+  for (int k = 0; k < 1000; ++k) w = free_rotation(q, l, inverse_inertia, 1e-3).angular_velocity;
   EXPECT_NEAR(w.z(), 4.0, 1e-12);
   // 1000 steps of 4 rad/s x 1 ms about z; the Cayley step turns by 2 atan(omega dt / 2) each.
   const double per_step = 2.0 * std::atan(0.5 * 4.0 * 1e-3);

@@ -85,13 +85,16 @@ TEST(SolverHertzMindlin, ShearSpringIsIncrementalAndCappedByCoulomb) {
   EXPECT_NEAR(s.shear_force.norm(), 0.3 * out.normal_force, 1e-12 * out.normal_force);
 }
 
-TEST(SolverHertzMindlin, MixedPairUsesYadeMeansAndTheSmallerFriction) {
-  // contact-laws.md 1.2: E* from both materials, G and nu as arithmetic means, mu = min.
+TEST(SolverHertzMindlin, MixedPairUsesMindlinsShearModulusAndTheSmallerFriction) {
+  // E* from both materials (contact-laws.md 1.2); the shear coefficient 8 G* sqrt(R) with Mindlin's
+  // 1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b, which is what YADE 2023.02a does (found by the YADE
+  // oracle, tests/solver/laws/README.md); mu = min.
   const Material calcite = material(60e9, 0.2, 0.45), steel = material(200e9, 0.28, 0.2);
   const PairConstants c = HertzMindlin::combine(calcite, steel, 7e-3, {});
   EXPECT_NEAR(c.e_star, 48.5248e9, 1e5);  // contact-laws.md 2.7(c)
-  const double g_mean = 0.5 * (25e9 + 200e9 / 2.56);
-  EXPECT_NEAR(c.kso, 4.0 * std::sqrt(7e-3) * g_mean / (2.0 - 0.24), 1e-6 * c.kso);
+  EXPECT_NEAR(c.g_star, 10.6365e9, 1e5);  // contact-laws.md 2.7(c)
+  const double g_star = 1.0 / ((2 - 0.2) / 25e9 + (2 - 0.28) / (200e9 / 2.56));
+  EXPECT_NEAR(c.kso, 8.0 * g_star * std::sqrt(7e-3), 1e-12 * c.kso);
   EXPECT_DOUBLE_EQ(c.mu0, 0.2);
 }
 

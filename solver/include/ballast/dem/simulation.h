@@ -113,7 +113,10 @@ class Simulation {
   // --- snapshots (io/snapshot.cpp) ---
   // Everything a restart needs to continue bit for bit, plus `user` (JSON the caller wants back).
   void save_snapshot(const std::filesystem::path& path, const nlohmann::json& user = nlohmann::json::object()) const;
-  static Simulation load_snapshot(const std::filesystem::path& path, nlohmann::json* user = nullptr);
+  // A non-empty `law` replaces the snapshot's law (contacts keep their history; the pair constants
+  // are combined again by the new law).
+  static Simulation load_snapshot(const std::filesystem::path& path, nlohmann::json* user = nullptr,
+                                  const std::string& law = "", const nlohmann::json& law_options = nlohmann::json::object());
 
  private:
   friend struct SnapshotAccess;
@@ -137,6 +140,9 @@ class Simulation {
   std::vector<WallGroup> groups_;
   NeighbourLists lists_;
   bool lists_dirty_ = true;
+  // Largest sphere displacement since the last build, measured as the integrator moves them;
+  // negative when unknown (after loading), then measured before the next step.
+  double sphere_drift_ = -1;
   double skin_ = 0;
   double dt_ = 0;
   Vec3 gravity_ = Vec3::Zero();

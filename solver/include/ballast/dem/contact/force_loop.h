@@ -6,8 +6,8 @@
 // Geometry is YADE's ScGeom (Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom with hertzian=True):
 // overlap, normal from body 1 to body 2, contact point in the middle of the overlap (on the wall for
 // a wall), the ratcheting-free relative velocity with YADE's factor (R1+R2)/(R1+R2-delta), and the
-// tilt and twist axes from the previous step's normal. A sphere pair becomes a contact when it
-// overlaps (YADE: (R1+R2)^2 > d^2), a wall pair at zero gap; both end when the overlap is negative.
+// tilt and twist axes from the previous step's normal. A pair becomes a contact when it touches
+// (YADE 2023.02a: (R1+R2)^2 - d^2 >= 0, a wall at zero gap) and ends when the overlap is negative.
 #include <cmath>
 #include <memory>
 #include <span>
@@ -58,14 +58,16 @@ inline Vec3 incident_velocity(const Vec3& v1, const Vec3& w1, double r1, const V
   return (v2 - v1) * alpha + w2.cross(-r2 * n) - w1.cross(r1 * n);
 }
 
-inline void fill_kinematics(ContactInput& in, const ContactState& s, const Vec3& v_rel, const Vec3& w1,
-                            const Vec3& w2, double dt) {
+// v_rel is the ratcheting-free relative velocity, dv = v2 - v1 the plain one: YADE 2023.02a's HM
+// dashpot takes n . dv (tests/solver/laws/README.md, found by the YADE oracle).
+inline void fill_kinematics(ContactInput& in, const ContactState& s, const Vec3& v_rel, const Vec3& dv,
+                            const Vec3& w1, const Vec3& w2, double dt) {
   if (in_contact(s)) {
     in.tilt_axis = s.normal.cross(in.normal);
     in.twist_axis = (0.5 * dt * s.normal.dot(w1 + w2)) * s.normal;
   }
-  in.normal_velocity = in.normal.dot(v_rel);
-  in.tangential_velocity = v_rel - in.normal_velocity * in.normal;
+  in.normal_velocity = in.normal.dot(dv);
+  in.tangential_velocity = v_rel - in.normal.dot(v_rel) * in.normal;
   in.shear_increment = in.tangential_velocity * dt;
 }
 
@@ -102,22 +104,26 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
     const Vec3 d = s.position[j] - s.position[i];
     const double r1 = s.radius[i], r2 = s.radius[j];
     const double d2 = d.squaredNorm();
-    if (!in_contact(st) && !((r1 + r2) * (r1 + r2) - d2 > 0)) {
+    // Far apart: no square root needed to know (the factor keeps touching pairs on the exact test).
+    if (!in_contact(st) && d2 > (r1 + r2) * (r1 + r2) * (1 + 1e-9)) {
       detail::clear_slot(pl, p);
       continue;
     }
     const double dist = std::sqrt(d2);
     ContactInput in;
     in.overlap = r1 + r2 - dist;
-    if (in.overlap < 0) {  // YADE erases the interaction: the history goes with it
+    if (in.overlap < 0) {  // apart, or YADE erases the interaction and its history with it
       st = ContactState{};
       detail::clear_slot(pl, p);
       continue;
     }
+    // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new contact,
+    // yielding exactly at sigma_max) then fall the same way.
     in.normal = d / dist;
     const Vec3 v_rel = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], r1, s.velocity[j],
                                                  s.angular_velocity[j], r2, in.overlap, in.normal);
-    detail::fill_kinematics(in, st, v_rel, s.angular_velocity[i], s.angular_velocity[j], ctx.dt);
+    detail::fill_kinematics(in, st, v_rel, s.velocity[j] - s.velocity[i], s.angular_velocity[i],
+                            s.angular_velocity[j], ctx.dt);
     in.reduced_mass = detail::reduced_mass(s.inverse_mass[i], s.inverse_mass[j]);
     const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
     st.normal = in.normal;
@@ -153,7 +159,7 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
     const Vec3 v_rel = detail::incident_velocity(w.velocity, Vec3::Zero(), hertzian_wall_factor * r,
                                                  s.velocity[k], s.angular_velocity[k], r, in.overlap,
                                                  in.normal);
-    detail::fill_kinematics(in, st, v_rel, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
+    detail::fill_kinematics(in, st, v_rel, s.velocity[k] - w.velocity, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
     in.reduced_mass = detail::reduced_mass(0.0, s.inverse_mass[k]);
     const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
     st.normal = in.normal;

@@ -38,9 +38,6 @@ struct NeighbourLists {
 double largest_sphere_displacement(const Spheres& spheres, const NeighbourReference& ref);
 double largest_group_displacement(std::span<const WallGroup> groups, const NeighbourReference& ref);
 
-bool lists_stale(const Spheres& spheres, std::span<const WallGroup> groups, const NeighbourLists& lists,
-                 double skin);
-
 void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                    std::span<const WallGroup> groups, double skin, const PairTypeFn& sphere_type,
                    const PairTypeFn& wall_type, NeighbourLists& lists);

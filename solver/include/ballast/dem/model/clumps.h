@@ -21,6 +21,7 @@ struct Clumps {
   std::vector<Vec3> angular_momentum;  // kg m2/s, world frame, half step
   std::vector<Vec3> angular_velocity;  // rad/s, world frame, derived from the two above
   std::vector<Vec3> principal_inertia; // kg m2, body frame
+  std::vector<Vec3> inverse_inertia;   // 1/(kg m2), 1 / principal_inertia, for the integrator
   std::vector<double> mass;            // kg
   std::vector<std::uint32_t> first_sphere, sphere_count;  // members are contiguous in Spheres
   // A non-dynamic clump moves with its prescribed velocity and angular velocity, whatever the forces.

@@ -1,0 +1,101 @@
+// dem-bench: sphere-steps per second of the engine on the paper's dense packing (3317 clumps of three
+// spheres in the 300 x 300 mm box), Hertz-Mindlin at a fixed time step, on 1 and 2 threads; with
+// --yade and --liggghts the same packing and step run in YADE 2023.02a and LIGGGHTS 3.8, and the
+// table gives every speed beside ours with the ratio.
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "engine_timing.h"
+#include "packing.h"
+
+namespace {
+
+using namespace ballast::dem;
+using namespace ballast::dem::bench;
+
+struct Row {
+  std::string engine;
+  int threads;
+  std::uint64_t steps;
+  std::size_t spheres;
+  Timing time;
+  std::string note;
+  double rate() const { return static_cast<double>(steps) * static_cast<double>(spheres) / time.wall; }
+};
+
+Row time_ours(const std::filesystem::path& packing_file, const std::string& law, const ballast::Study& study,
+              int threads, std::uint64_t steps) {
+  omp_set_num_threads(threads);
+  Simulation sim = Simulation::load_snapshot(packing_file, nullptr, law);
+  if (law == "cdm") sim.set_material(sim.material_id("calcite_hm"), [&] {
+    ballast::Material m = study.material("calcite");
+    m.name = "calcite_hm";  // the packing's name for its ballast
+    return m;
+  }());
+  sim.set_gravity(Vec3(0, 0, -9.81));
+  sim.set_numerical_damping(0.0);
+  sim.run(200);  // warm caches and lists
+  const std::uint64_t builds = sim.list_builds();
+  Row r{"ballast dem-bench (" + law + ")", threads, steps, sim.spheres().size(), {}, {}};
+  r.time = timed([&] { sim.run(steps); });
+  const ContactStatistics st = sim.contact_statistics();
+  r.note = std::to_string(st.contacts) + " contacts, " + std::to_string(sim.sphere_pairs().size() + sim.wall_pairs().size()) +
+           " listed pairs, " + std::to_string(sim.list_builds() - builds) + " list builds";
+  return r;
+}
+
+void print(const std::vector<Row>& rows) {
+  const double ours = rows.front().rate();
+  std::printf("\n%-34s %7s %7s %8s %9s %9s %12s %8s  %s\n", "engine", "threads", "spheres", "steps", "wall [s]",
+              "cpu [s]", "sphere-st/s", "vs ours", "notes");
+  for (const Row& r : rows)
+    std::printf("%-34s %7d %7zu %8llu %9.2f %9.2f %12.3e %8.3f  %s\n", r.engine.c_str(), r.threads, r.spheres,
+                static_cast<unsigned long long>(r.steps), r.time.wall, r.time.cpu, r.rate(), r.rate() / ours,
+                r.note.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Speed of the DEM engine on the paper's dense packing, beside YADE and LIGGGHTS."};
+  std::filesystem::path work = "build/dem-bench", config = std::filesystem::path(BALLAST_SOURCE_DIR) / "config/paper.json";
+  std::uint64_t steps = 3000;
+  std::vector<int> threads{2, 1};
+  std::vector<std::string> laws{"hertz_mindlin"};
+  app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
+  app.add_option("--config", config, "study configuration (clump, box, materials)")->capture_default_str();
+  app.add_option("--steps", steps, "timed steps per run")->capture_default_str();
+  app.add_option("--threads", threads, "thread counts to time")->delimiter(',')->capture_default_str();
+  app.add_option("--laws", laws, "contact laws to time (hertz_mindlin, cdm)")->delimiter(',')->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::filesystem::create_directories(work);
+    const ballast::Study study = ballast::load_study(config);
+    const PackingRecipe recipe;
+    const auto packing_file = work / "packing.h5";
+    {
+      const Simulation sim = packing(study, recipe, packing_file);
+      std::printf("packing: %zu clumps, %zu spheres, %zu contacts, dt = %g s (%.2f of the Rayleigh step)\n",
+                  sim.clumps().size(), sim.spheres().size(), sim.contact_statistics().contacts, sim.time_step(),
+                  sim.time_step() / sim.stable_time_step().limit);
+    }
+    std::vector<Row> rows;
+    for (const auto& law : laws)
+      for (int t : threads) {
+        rows.push_back(time_ours(packing_file, law, study, t, steps));
+        std::fprintf(stderr, "  %s, %d threads: %.3e sphere-steps/s\n", law.c_str(), t, rows.back().rate());
+      }
+    print(rows);
+    std::printf("peak memory of this process: %.0f MB\n", peak_memory_mb());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dem-bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

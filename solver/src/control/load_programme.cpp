@@ -46,7 +46,9 @@ void LoadProgramme::advance(double measured, double dt) {
     held_ += dt;
     done = held_ >= s.duration;
   } else {
-    const double lead = lead_fraction_ * std::max(s.level, ramp_from_);
+    // Relative to the level, so that a hold starts within lead_fraction of it (the start when
+    // unloading to zero).
+    const double lead = lead_fraction_ * (s.level > 0 ? s.level : ramp_from_);
     if (s.level >= target_) {
       target_ = std::min({target_ + s.rate * dt, s.level, std::max(target_, measured + lead)});
     } else {

@@ -7,9 +7,13 @@
 // the correction is deadbeat on them whatever the specimen's stiffness is, and the specimen's
 // stiffness can change 100-fold between virgin loading and unloading (half-scale-trial.md) without
 // retuning. The engine reports S as the sum of the laws' secant kn: for Hertz the true tangent is
-// 1.5 kn, for a yielding CDM contact it is about 0.1-0.5 kn, so the error shrinks per step by
-// 1 - gain * (0.1 ... 1.5); any gain below 1.33 is stable, 0.5 leaves a wide margin.
-// The integral term removes the steady lag behind ramps and dilation; it is frozen while the speed
+// 1.5 kn (also for an unloading CDM contact), for a yielding one it is about 0.1-0.5 kn, so the
+// error shrinks per step by 1 - gain * (0.1 ... 1.5); any gain below 1.33 is stable, and 0.6 leaves
+// a tenth of the error on elastic contacts after one step (2/3 would be deadbeat on them).
+// The integral term removes the steady lag behind ramps and dilation. With a = k_true / S the error
+// obeys e'' = (2 - a (gain + integral_gain)) e' - (1 - a gain) e, whose roots stay real (no
+// ringing, at most one small overshoot) for a >= 4 integral_gain / (gain + integral_gain)^2: 0.011
+// for 0.6 and 0.001, i.e. down to contacts 90 times softer than reported. It is frozen while the speed
 // is capped (no wind-up) and cleared while the plate touches nothing (it then closes the gap at
 // max_speed: there is nothing to disturb).
 //
@@ -26,9 +30,9 @@
 namespace ballast::dem {
 
 struct ServoSettings {
-  double gain = 0.5;                   // 1, share of the error corrected per step through S
-  double integral_gain = 0.01;         // 1, per step, on the summed error
-  double max_speed = 0.05;             // m/s
+  double gain = 0.6;                   // 1, share of the error corrected per step through S
+  double integral_gain = 0.001;        // 1, per step, on the summed error
+  double max_speed = 0.4;              // m/s
   double max_inertial_number = 1e-3;   // 1
 };
 

@@ -21,8 +21,9 @@ struct LoadSegment {
 class LoadProgramme {
  public:
   // lead_fraction: how far a ramp's target may run ahead of the measured force, as a share of the
-  // larger of the ramp's two ends. Throws std::invalid_argument for a bad segment.
-  explicit LoadProgramme(std::vector<LoadSegment> segments, double lead_fraction = 0.01);
+  // ramp's level (of its start when it unloads to zero): a hold starts with the force that close to
+  // its level. Throws std::invalid_argument for a bad segment.
+  explicit LoadProgramme(std::vector<LoadSegment> segments, double lead_fraction = 0.005);
 
   LoadProgramme& ramp_to(double level, double rate);
   LoadProgramme& hold(double duration);

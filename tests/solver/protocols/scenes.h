@@ -1,0 +1,36 @@
+#pragma once
+// Test scenes at two scales of config/paper.json:
+//   quick: the quick profile as it is (120 x 120 mm box, about 265 clumps, loads x 0.16);
+//   tiny:  the quick profile shrunk to a 60 x 60 mm box of about 40 clumps, loads x 0.04 (by area),
+//          short holds and a 5 mm shear path, so that a whole test runs in seconds.
+// Numbers from such boxes are smoke tests and trend checks, not a reproduction.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "ballast/config.h"
+#include "ballast/dem/protocols/test_plan.h"
+#include "ballast/dem/protocols/test_rig.h"
+#include "ballast/dem/simulation.h"
+
+namespace ballast::dem::scenes {
+
+enum class Scale { tiny, quick };
+
+// The scale's study; patch: a JSON merge patch over its profile (test settings, not the specimen).
+Study study(Scale scale, const nlohmann::json& patch = nlohmann::json::object());
+
+// A specimen made by the specimen module from study(scale) for Calcite, kept in a file beside the
+// test (remade when the test program is newer) and in memory for the process.
+std::filesystem::path specimen_file(Scale scale, std::uint64_t seed = 1);
+const Simulation& specimen(Scale scale, std::uint64_t seed = 1);
+// paper.json with the scale's profile (and patch) as its "quick" profile, for tests of run-protocol.
+std::filesystem::path config_file(Scale scale, const nlohmann::json& patch = nlohmann::json::object());
+
+// The scale's specimen rigged for a test of `material` under `law` with `study`'s settings.
+RiggedTest rig(const Study& study, Scale scale, const Material& material, const std::string& law,
+               std::uint64_t seed = 1);
+
+}  // namespace ballast::dem::scenes

@@ -1,0 +1,92 @@
+// Whole tests on the tiny specimen (tiny_rig.h): the servo's tolerances of issue 8 (within 1 % of
+// the level in holds, within 2 % of the normal load while shearing), no sphere leaving the box, and
+// the recorded channels with the results schema's names and units (common/include/ballast/recording.h).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "ballast/dem/control/force_servo.h"
+#include "ballast/dem/protocols/test_run.h"
+#include "scenes.h"
+
+namespace ballast::dem {
+namespace {
+
+const ForceServo& servo_of(const Simulation& sim, const Rig& rig) {
+  return dynamic_cast<const ForceServo&>(*sim.wall_group(rig.plate).driver);
+}
+
+void expect_schema(const Recording& rec, std::set<std::string> names) {
+  for (const Channel& c : rec.channels()) {
+    EXPECT_TRUE(names.erase(c.name)) << "unexpected channel " << c.name;
+    EXPECT_FALSE(c.unit.empty()) << c.name;
+    EXPECT_EQ(c.unit, expected_unit(c.name)) << c.name;
+    for (double v : c.values) ASSERT_TRUE(std::isfinite(v)) << c.name;
+  }
+  EXPECT_TRUE(names.empty()) << "missing channel " << (names.empty() ? "" : *names.begin());
+  const auto& t = rec.values(channel::time);
+  EXPECT_TRUE(std::is_sorted(t.begin(), t.end()));
+  for (double p : rec.values(channel::porosity)) ASSERT_TRUE(p > 0 && p < 1) << p;
+  for (double y : rec.values(channel::yielding_ratio)) ASSERT_TRUE(y >= 0 && y <= 1) << y;
+  for (double i : rec.values(channel::inertial_number)) ASSERT_GE(i, 0.0);
+  write_hdf5(rec, "tiny_channels.h5");
+  EXPECT_EQ(read_hdf5("tiny_channels.h5"), rec);
+}
+
+TEST(TinyCompression, HoldsEveryLevelKeepsTheSpheresInAndRecordsTheSchema) {
+  const Study study = scenes::study(scenes::Scale::tiny);
+  std::size_t hold_samples = 0, escapes = 0;
+  double worst = 0;
+  RunControl control;
+  control.on_sample = [&](const Simulation& sim, const Rig& rig) {
+    escapes += worst_escape(sim, rig).distance > 0;
+    const LoadProgramme& p = servo_of(sim, rig).programme();
+    if (p.ramping() || p.finished() || p.target() == 0) return;
+    ++hold_samples;
+    worst = std::max(worst, std::abs(sim.wall_group(rig.plate).force.z() - p.target()) / p.target());
+  };
+  const TestResult r = run_test(scenes::rig(study, scenes::Scale::tiny, study.material("calcite"), "cdm"), compression_plan(study), control);
+  RecordProperty("worst_hold_deviation", std::to_string(worst));
+  // Holds last 10-20 s of experiment time, samples come every 2 s: about 100 of them.
+  EXPECT_GT(hold_samples, 80u);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_EQ(escapes, 0u);
+  expect_schema(r.recording, {channel::time, channel::normal_force, channel::vertical_path, channel::yielding_ratio,
+                              channel::sliding_ratio, channel::mean_contact_force, channel::porosity,
+                              channel::inertial_number});
+  const auto& f = r.recording.values(channel::normal_force);
+  EXPECT_NEAR(*std::max_element(f.begin(), f.end()), 1.2e3, 0.01 * 1.2e3);  // the top level
+  EXPECT_NEAR(f.back(), 0.0, 0.01 * 1.2e3);                                // unloaded completely
+  EXPECT_GT(r.recording.values(channel::vertical_path).back(), 0.0);        // it settled
+}
+
+TEST(TinyShear, HoldsTheNormalLoadWhileShearingKeepsTheSpheresInAndRecordsTheSchema) {
+  const Study study = scenes::study(scenes::Scale::tiny);
+  std::size_t escapes = 0;
+  RunControl control;
+  control.on_sample = [&](const Simulation& sim, const Rig& rig) { escapes += worst_escape(sim, rig).distance > 0; };
+  const double load = 0.8e3;
+  const TestResult r = run_test(scenes::rig(study, scenes::Scale::tiny, study.material("calcite"), "cdm"), shear_plan(study, load), control);
+  const Recording& rec = r.recording;
+  double worst = 0;
+  for (double f : rec.values(channel::normal_force)) worst = std::max(worst, std::abs(f - load) / load);
+  RecordProperty("worst_shear_deviation", std::to_string(worst));
+  EXPECT_LT(worst, 0.02);
+  EXPECT_EQ(escapes, 0u);
+  expect_schema(rec, {channel::time, channel::normal_force, channel::vertical_path, channel::shear_path,
+                      channel::shear_force, channel::yielding_ratio, channel::sliding_ratio,
+                      channel::mean_contact_force, channel::porosity, channel::inertial_number});
+  const auto& s = rec.values(channel::shear_path);
+  EXPECT_DOUBLE_EQ(s.front(), 0.0);
+  // The lower frame stops after 5 mm (tiny profile's path), within one step at full speed.
+  EXPECT_NEAR(s.back(), 5e-3, 1e-3 / 60 * 1000 * r.final_state.time_step() * 1.01);
+  EXPECT_DOUBLE_EQ(rec.values(channel::vertical_path).front(), 0.0);  // zero at the start of shearing
+  const auto& q = rec.values(channel::shear_force);
+  EXPECT_GT(q.back(), 0.2 * load);  // the specimen resists being sheared
+}
+
+}  // namespace
+}  // namespace ballast::dem

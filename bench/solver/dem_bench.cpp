@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine_timing.h"
+#include "other_engines.h"
 #include "packing.h"
 
 namespace {
@@ -68,11 +69,14 @@ int main(int argc, char** argv) {
   std::uint64_t steps = 3000;
   std::vector<int> threads{2, 1};
   std::vector<std::string> laws{"hertz_mindlin"};
+  bool yade = false, liggghts = false;
   app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
   app.add_option("--config", config, "study configuration (clump, box, materials)")->capture_default_str();
   app.add_option("--steps", steps, "timed steps per run")->capture_default_str();
   app.add_option("--threads", threads, "thread counts to time")->delimiter(',')->capture_default_str();
   app.add_option("--laws", laws, "contact laws to time (hertz_mindlin, cdm)")->delimiter(',')->capture_default_str();
+  app.add_flag("--yade", yade, "also time YADE (yade -j<threads>) on the same packing and step");
+  app.add_flag("--liggghts", liggghts, "also time LIGGGHTS (mpirun -np <threads>) on the same packing and step");
   CLI11_PARSE(app, argc, argv);
   try {
     std::filesystem::create_directories(work);
@@ -91,6 +95,16 @@ int main(int argc, char** argv) {
         rows.push_back(time_ours(packing_file, law, study, t, steps));
         std::fprintf(stderr, "  %s, %d threads: %.3e sphere-steps/s\n", law.c_str(), t, rows.back().rate());
       }
+    const Simulation sim = Simulation::load_snapshot(packing_file);
+    for (int t : threads) {
+      const BenchSetup setup{work, steps, 200, t};
+      if (yade)
+        if (const auto r = run_yade(sim, setup, std::filesystem::path(BALLAST_SOURCE_DIR) / "bench/solver/yade_bench.py"))
+          rows.push_back(Row{"YADE 2023.02a", t, r->steps, r->spheres, {r->seconds, 0}, r->note});
+      if (liggghts)
+        if (const auto r = run_liggghts(sim, setup))
+          rows.push_back(Row{"LIGGGHTS 3.8", t, r->steps, r->spheres, {r->seconds, 0}, r->note});
+    }
     print(rows);
     std::printf("peak memory of this process: %.0f MB\n", peak_memory_mb());
   } catch (const std::exception& e) {

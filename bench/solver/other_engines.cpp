@@ -1,0 +1,147 @@
+#include "other_engines.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace ballast::dem::bench {
+namespace {
+
+bool installed(const char* program) {
+  return std::system((std::string("command -v ") + program + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const Material& ballast_of(const Simulation& s) { return s.materials()[s.spheres().material.front()]; }
+const Material& steel_of(const Simulation& s) { return s.materials()[s.walls().front().material]; }
+
+// The box the walls make: [0, length] x [0, width] with the floor at z = 0.
+Vec3 box_of(const Simulation& s) {
+  Vec3 hi = Vec3::Zero();
+  for (const Wall& w : s.walls()) hi = hi.cwiseMax(w.centre);
+  return hi;
+}
+
+nlohmann::json material_json(const Material& m) {
+  return {{"young", m.young}, {"poisson", m.poisson}, {"density", m.density}, {"friction", m.friction}};
+}
+
+}  // namespace
+
+std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup, const std::filesystem::path& script) {
+  if (!installed("yade")) {
+    std::fprintf(stderr, "dem-bench: yade not installed, skipped\n");
+    return std::nullopt;
+  }
+  nlohmann::json j;
+  j["ballast"] = material_json(ballast_of(sim));
+  j["steel"] = material_json(steel_of(sim));
+  const Vec3 box = box_of(sim);
+  j["box"] = {box.x(), box.y()};
+  j["dt"] = sim.time_step();
+  j["steps"] = setup.steps;
+  j["warmup"] = setup.warmup;
+  j["gravity"] = {0.0, 0.0, -9.81};
+  const Clumps& c = sim.clumps();
+  const Spheres& s = sim.spheres();
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    nlohmann::json members = nlohmann::json::array();
+    for (std::uint32_t m = c.first_sphere[k]; m < c.first_sphere[k] + c.sphere_count[k]; ++m)
+      members.push_back({s.position[m].x(), s.position[m].y(), s.position[m].z(), s.radius[m]});
+    j["clumps"].push_back(members);
+    j["velocity"].push_back({c.velocity[k].x(), c.velocity[k].y(), c.velocity[k].z()});
+    j["angular_momentum"].push_back({c.angular_momentum[k].x(), c.angular_momentum[k].y(), c.angular_momentum[k].z()});
+  }
+  const auto input = setup.work / "yade_packing.json", log = setup.work / "yade.log";
+  std::ofstream(input) << std::setprecision(17) << j.dump();
+  const std::string command = "yade -j" + std::to_string(setup.threads) + " -n -x " + script.string() + " " +
+                              input.string() + " > " + log.string() + " 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    std::fprintf(stderr, "dem-bench: yade failed, see %s\n", log.c_str());
+    return std::nullopt;
+  }
+  std::smatch m;
+  const std::string text = slurp(log);
+  if (!std::regex_search(text, m, std::regex(R"(YADE_RESULT (\d+) ([0-9.eE+-]+) (\d+) (\d+))"))) {
+    std::fprintf(stderr, "dem-bench: no YADE_RESULT in %s\n", log.c_str());
+    return std::nullopt;
+  }
+  return OtherRun{std::stod(m[2]), std::stoull(m[1]), std::stoull(m[3]), m[4].str() + " contacts"};
+}
+
+std::optional<OtherRun> run_liggghts(const Simulation& sim, const BenchSetup& setup) {
+  if (!installed("liggghts") || !installed("mpirun")) {
+    std::fprintf(stderr, "dem-bench: liggghts or mpirun not installed, skipped\n");
+    return std::nullopt;
+  }
+  const Spheres& s = sim.spheres();
+  const Material& b = ballast_of(sim);
+  const Material& w = steel_of(sim);
+  const Vec3 box = box_of(sim);
+  double top = 0;
+  for (const Vec3& x : s.position) top = std::max(top, x.z());
+  const auto data = setup.work / "liggghts.data", input = setup.work / "liggghts.in", log = setup.work / "liggghts.log";
+  {
+    std::ofstream d(data);
+    d << std::setprecision(17) << "dem-bench packing\n\n" << s.size() << " atoms\n2 atom types\n\n"
+      << "0 " << box.x() << " xlo xhi\n0 " << box.y() << " ylo yhi\n0 " << top + 0.05 << " zlo zhi\n\nAtoms\n\n";
+    for (std::size_t k = 0; k < s.size(); ++k)  // id type x y z diameter density molecule
+      d << k + 1 << " 1 " << s.position[k].x() << ' ' << s.position[k].y() << ' ' << s.position[k].z() << ' '
+        << 2 * s.radius[k] << ' ' << b.density << ' ' << s.clump[k] + 1 << '\n';
+  }
+  {
+    std::ofstream in(input);
+    in << std::setprecision(17)
+       << "# dem-bench packing: clumps as rigid bodies (fix rigid over molecules), Hertz with tangential history\n"
+       << "atom_style hybrid granular molecular\natom_modify map array\nboundary f f f\nnewton off\n"
+       << "communicate single vel yes\nunits si\nhard_particles yes\nread_data " << data.string() << "\n"
+       << "neighbor " << sim.skin() << " bin\nneigh_modify delay 0 exclude molecule all\n"
+       << "fix m1 all property/global youngsModulus peratomtype " << b.young << ' ' << w.young << "\n"
+       << "fix m2 all property/global poissonsRatio peratomtype " << b.poisson << ' ' << w.poisson << "\n"
+       << "fix m3 all property/global coefficientRestitution peratomtypepair 2 1 1 1 1\n"
+       << "fix m4 all property/global coefficientFriction peratomtypepair 2 " << b.friction << ' '
+       << std::min(b.friction, w.friction) << ' ' << std::min(b.friction, w.friction) << ' ' << w.friction << "\n"
+       << "pair_style gran model hertz tangential history\npair_coeff * *\n"
+       << "timestep " << sim.time_step() << "\n"
+       << "fix wz all wall/gran model hertz tangential history primitive type 2 zplane 0.0\n"
+       << "fix wx0 all wall/gran model hertz tangential history primitive type 2 xplane 0.0\n"
+       << "fix wx1 all wall/gran model hertz tangential history primitive type 2 xplane " << box.x() << "\n"
+       << "fix wy0 all wall/gran model hertz tangential history primitive type 2 yplane 0.0\n"
+       << "fix wy1 all wall/gran model hertz tangential history primitive type 2 yplane " << box.y() << "\n"
+       << "fix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n"
+       << "fix clumps all rigid molecule\n"
+       << "thermo 1000\n"
+       << "run " << setup.warmup << "\nrun " << setup.steps << "\n";
+  }
+  const std::string command = "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(setup.threads) +
+                              " liggghts -echo none -in " + input.string() + " > " + log.string() + " 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    std::fprintf(stderr, "dem-bench: liggghts failed, see %s\n", log.c_str());
+    return std::nullopt;
+  }
+  // The second "Loop time" is the timed run.
+  const std::string text = slurp(log);
+  const std::regex loop(R"(Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms)");
+  std::optional<OtherRun> last;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), loop); it != std::sregex_iterator(); ++it)
+    last = OtherRun{std::stod((*it)[1]), std::stoull((*it)[3]), std::stoull((*it)[4]), "fix rigid, MPI ranks"};
+  if (!last || last->steps != setup.steps) {
+    std::fprintf(stderr, "dem-bench: no timed run in %s\n", log.c_str());
+    return std::nullopt;
+  }
+  return last;
+}
+
+}  // namespace ballast::dem::bench

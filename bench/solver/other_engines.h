@@ -1,0 +1,34 @@
+#pragma once
+// The benchmark packing handed to YADE and LIGGGHTS, and their timings read back. Each engine gets the
+// same clumps (member centres and radii), box walls, materials, time step, gravity and step count.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "ballast/dem/simulation.h"
+
+namespace ballast::dem::bench {
+
+struct OtherRun {
+  double seconds = 0;  // wall time of the timed steps
+  std::uint64_t steps = 0;
+  std::size_t spheres = 0;
+  std::string note;
+};
+
+struct BenchSetup {
+  std::filesystem::path work;  // inputs and logs go here
+  std::uint64_t steps = 0, warmup = 0;
+  int threads = 1;
+};
+
+// Runs `yade -j<threads>` on bench/solver/yade_bench.py; nullopt (with the reason on stderr) if YADE
+// is not installed or its run fails.
+std::optional<OtherRun> run_yade(const Simulation& packing, const BenchSetup& setup,
+                                 const std::filesystem::path& script);
+
+// Runs LIGGGHTS 3.8 under `mpirun -np <threads>` with the clumps as rigid bodies (fix rigid over
+// molecules); nullopt if LIGGGHTS or MPI is missing or the run fails.
+std::optional<OtherRun> run_liggghts(const Simulation& packing, const BenchSetup& setup);
+
+}  // namespace ballast::dem::bench

@@ -360,6 +360,7 @@ void Simulation::step() {
   law_->wall_pairs(ctx, lists_.walls);
   sum_wall_groups();
   drive_walls();
+  if (after_forces_) after_forces_(*this);
   integrate();
   for (WallGroup& g : groups_) g.displacement += dt_ * g.velocity;
   time_ += dt_;

@@ -9,3 +9,5 @@ ballast_add_test(solver_core_neighbour_test SOURCES neighbour_search_test.cpp LI
 ballast_add_test(solver_core_cli_test SOURCES dem_run_test.cpp LIBS ballast_common)
 target_compile_definitions(solver_core_cli_test PRIVATE DEM_RUN="$<TARGET_FILE:dem-run>")
 add_dependencies(solver_core_cli_test dem-run)
+# Uses the YADE single-contact histories and their reader from tests/solver/laws.
+ballast_add_test(solver_core_yade_oracle_test SOURCES hm_engine_oracle_test.cpp LIBS ballast_yade_oracle ballast_solver)

@@ -10,6 +10,7 @@
 // Results do not depend on the number of threads: every sum runs in an order fixed by the lists.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -96,6 +97,11 @@ class Simulation {
   double skin() const;
 
   // --- running ---
+  // Called every step after the contact forces and the wall drivers, before anything moves, like a
+  // YADE PyRunner between InteractionLoop and NewtonIntegrator: prescribed motions of bodies, servos
+  // on bodies. Not part of snapshots (attach it again after loading).
+  using StepHook = std::function<void(Simulation&)>;
+  void set_after_forces(StepHook hook) { after_forces_ = std::move(hook); }
   void step();
   void run(std::uint64_t steps);
   double time() const { return time_; }
@@ -150,6 +156,7 @@ class Simulation {
   bool damp_gravity_ = true;
   double time_ = 0;
   std::uint64_t steps_ = 0;
+  StepHook after_forces_;
 };
 
 }  // namespace ballast::dem

@@ -10,10 +10,13 @@ target_include_directories(ballast_solver_archive PUBLIC include PRIVATE ${HDF5_
 target_link_libraries(ballast_solver_archive PUBLIC ballast_common Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE ${HDF5_C_LIBRARIES} ballast_warnings)
 # The contact and integration loops are the run time of every simulation; built for this machine's
-# vector units (AVX-512 and FMA here) they run faster. Off for binaries that must run elsewhere.
+# vector units (AVX-512 here) they run faster. Off for binaries that must run elsewhere. No fused
+# multiply-add contraction: it rounds differently from YADE's (and the portable) build, and flags
+# that sit on a threshold (yielding at sigma_max in the YADE oracle cases) then fall the other way
+# on machines with FMA. Without it the native build gives the portable build's numbers.
 option(BALLAST_SOLVER_NATIVE "Build the DEM engine for the build machine's CPU (-march=native)" ON)
 if(BALLAST_SOLVER_NATIVE)
-  target_compile_options(ballast_solver_archive PRIVATE -march=native -ffp-contract=fast)
+  target_compile_options(ballast_solver_archive PRIVATE -march=native -ffp-contract=off)
 endif()
 # Laws register themselves from static initialisers in files nothing else references; a plain
 # archive would let the linker drop them, so every consumer links the archive whole.

@@ -31,7 +31,7 @@ struct Row {
 };
 
 Row time_ours(const std::filesystem::path& packing_file, const std::string& law, const ballast::Study& study,
-              int threads, std::uint64_t steps) {
+              int threads, std::uint64_t steps, double skin) {
   omp_set_num_threads(threads);
   Simulation sim = Simulation::load_snapshot(packing_file, nullptr, law);
   if (law == "cdm") sim.set_material(sim.material_id("calcite_hm"), [&] {
@@ -41,6 +41,7 @@ Row time_ours(const std::filesystem::path& packing_file, const std::string& law,
   }());
   sim.set_gravity(Vec3(0, 0, -9.81));
   sim.set_numerical_damping(0.0);
+  if (skin > 0) sim.set_skin(skin);
   sim.run(200);  // warm caches and lists
   const std::uint64_t builds = sim.list_builds();
   Row r{"ballast dem-bench (" + law + ")", threads, steps, sim.spheres().size(), {}, {}};
@@ -70,11 +71,13 @@ int main(int argc, char** argv) {
   std::vector<int> threads{2, 1};
   std::vector<std::string> laws{"hertz_mindlin"};
   bool yade = false, liggghts = false;
+  double skin = 0;
   app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
   app.add_option("--config", config, "study configuration (clump, box, materials)")->capture_default_str();
   app.add_option("--steps", steps, "timed steps per run")->capture_default_str();
   app.add_option("--threads", threads, "thread counts to time")->delimiter(',')->capture_default_str();
   app.add_option("--laws", laws, "contact laws to time (hertz_mindlin, cdm)")->delimiter(',')->capture_default_str();
+  app.add_option("--skin", skin, "Verlet skin of our engine (m); 0: the packing's (0.5 mm)");
   app.add_flag("--yade", yade, "also time YADE (yade -j<threads>) on the same packing and step");
   app.add_flag("--liggghts", liggghts, "also time LIGGGHTS (mpirun -np <threads>) on the same packing and step");
   CLI11_PARSE(app, argc, argv);
@@ -92,7 +95,7 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     for (const auto& law : laws)
       for (int t : threads) {
-        rows.push_back(time_ours(packing_file, law, study, t, steps));
+        rows.push_back(time_ours(packing_file, law, study, t, steps, skin));
         std::fprintf(stderr, "  %s, %d threads: %.3e sphere-steps/s\n", law.c_str(), t, rows.back().rate());
       }
     const Simulation sim = Simulation::load_snapshot(packing_file);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -88,12 +89,17 @@ int main(int argc, char** argv) {
     const nlohmann::json material_doc = parse_json(material_json, "--material");
     const nlohmann::json law_options = parse_json(law_options_json, "--law-options");
 
-    dem::Simulation specimen{"cdm"};
-    const SpecimenInfo info = read_specimen_info(specimen_path, &specimen);
+    // A specimen from make-specimen carries what it is; any other snapshot of clumps in a box will do
+    // when --ballast names the ballast.
+    nlohmann::json user;
+    const dem::Simulation specimen = dem::Simulation::load_snapshot(specimen_path, &user);
+    const std::optional<SpecimenInfo> info =
+        user.contains("specimen") ? std::optional(SpecimenInfo::from_json(user["specimen"])) : std::nullopt;
     if (ballast_name.empty()) {
-      const auto model = study.models.find(info.model);
+      if (!info) throw ConfigError(specimen_path + ": not a specimen from make-specimen; give the ballast with --ballast");
+      const auto model = study.models.find(info->model);
       if (model == study.models.end())
-        throw ConfigError(specimen_path + ": its model '" + info.model + "' is not in " + config +
+        throw ConfigError(specimen_path + ": its model '" + info->model + "' is not in " + config +
                           "; give the ballast name with --ballast");
       ballast_name = model->second.ballast;
     }
@@ -133,14 +139,14 @@ int main(int argc, char** argv) {
     rec.meta.test_kind = plan.kind;
     rec.meta.normal_load = plan.normal_load;
     rec.meta.repeat = repeat;
-    rec.meta.seed = info.seed;
+    rec.meta.seed = info ? info->seed : 0;
     rec.meta.parameters = {{"material", material_doc},
                            {"law", law},
                            {"law_options", law_options},
                            {"protocol", plan.to_json()},
                            {"time_step", result.final_state.time_step()},
                            {"steps", result.final_state.step_count()},
-                           {"specimen", info.to_json()},
+                           {"specimen", info ? info->to_json() : nlohmann::json(specimen_path)},
                            {"config", config},
                            {"profile", profile}};
     rec.meta.code_version = code_version();

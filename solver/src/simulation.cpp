@@ -293,9 +293,9 @@ void Simulation::integrate() {
       const std::uint32_t end = clumps_.first_sphere[c] + clumps_.sphere_count[c];
       for (std::uint32_t s = clumps_.first_sphere[c]; s < end; ++s) {
         Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        for (std::uint32_t p = inc.first_begin[s]; p < inc.first_begin[s + 1]; ++p) {
-          f += sp.force[p];
-          t += sp.torque_first[p];
+        if (inc.first_begin[s] < inc.first_begin[s + 1]) {
+          f += sp.row_force[s];
+          t += sp.row_torque[s];
         }
         for (std::uint32_t q = inc.second_begin[s]; q < inc.second_begin[s + 1]; ++q) {
           const std::uint32_t p = inc.second_pairs[q];

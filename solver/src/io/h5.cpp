@@ -21,7 +21,11 @@ struct Id {
 }  // namespace
 
 File File::create(const std::filesystem::path& path) {
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // The 1.8 file format stores attributes over 64 KiB (a checkpoint's servo and load history can
+  // outgrow that) densely; the default earliest format refuses them. h5py reads both.
+  Id access{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  H5Pset_libver_bounds(access.id, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.id);
   if (id < 0) throw std::runtime_error(path.string() + ": cannot create HDF5 file");
   return File(id, path);
 }

@@ -69,7 +69,6 @@ void write_pairs(h5::File& f, const std::string& at, const PairList& pl) {
   f.write(at + "/yielding", yielding.data(), n);
   f.write(at + "/sliding", sliding.data(), n);
   f.write(at + "/force", flat(pl.force), n, 3);
-  f.write(at + "/torque_first", flat(pl.torque_first), n, 3);
   f.write(at + "/torque_second", flat(pl.torque_second), n, 3);
   f.write(at + "/normal_force", pl.normal_force.data(), n, 1);
   f.write(at + "/normal_stiffness", pl.normal_stiffness.data(), n, 1);
@@ -87,7 +86,6 @@ PairList read_pairs(const h5::File& f, const std::string& at, std::size_t n) {
   for (std::size_t p = 0; p < n; ++p)
     pl.state[p] = ContactState{shear[p], normal[p], radius[p], mu[p], yielding[p] != 0, sliding[p] != 0};
   pl.force = vec3s(f, at + "/force", n);
-  pl.torque_first = vec3s(f, at + "/torque_first", n);
   pl.torque_second = vec3s(f, at + "/torque_second", n);
   pl.normal_force = f.doubles(at + "/normal_force", n, 1);
   pl.normal_stiffness = f.doubles(at + "/normal_stiffness", n, 1);
@@ -294,9 +292,15 @@ struct SnapshotAccess {
       check_index(s.lists_.walls.type, s.table_.keys().size(), "pairs/walls/type", path);
       s.lists_.incidence = build_incidence(s.lists_.spheres, s.lists_.walls, n);
       s.lists_.reference.sphere_position = vec3s(f, "neighbours/sphere_position", counts.at("reference"));
-      s.lists_.reference.group_displacement = vec3s(f, "neighbours/group_displacement", g);
-      s.lists_.builds = meta.at("builds").get<std::uint64_t>();
       s.lists_dirty_ = meta.at("lists_dirty").get<bool>();
+      // A scene changed since its last list build (a wall group added, or never stepped) holds a
+      // reference for the groups it had then; the next step rebuilds the list and replaces it.
+      const std::size_t references = f.doubles("neighbours/group_displacement", h5::File::any_rows, 3).size() / 3;
+      if (!s.lists_dirty_ && references != g)
+        throw std::runtime_error(path.string() + ": neighbours/group_displacement has " + std::to_string(references) +
+                                 " rows for " + std::to_string(g) + " wall groups");
+      s.lists_.reference.group_displacement = vec3s(f, "neighbours/group_displacement", references);
+      s.lists_.builds = meta.at("builds").get<std::uint64_t>();
       s.time_ = meta.at("time").get<double>();
       s.steps_ = meta.at("steps").get<std::uint64_t>();
       s.dt_ = meta.at("dt").get<double>();

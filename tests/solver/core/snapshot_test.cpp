@@ -41,6 +41,18 @@ Simulation scene_with_plate() {
   return sim;
 }
 
+// HDF5's earliest file format caps an attribute at 64 KiB; a checkpoint's metadata grows with the
+// servo's history (the quick workflow's compression checkpoint failed with "cannot write attribute").
+TEST(SolverSnapshot, MetadataLargerThanACompactAttributeRoundTrips) {
+  const Simulation sim = scene_with_plate();
+  const std::string history(200 * 1024, 'x');
+  const fs::path file = scratch("large_meta.h5");
+  sim.save_snapshot(file, {{"history", history}});
+  nlohmann::json user;
+  Simulation::load_snapshot(file, &user);
+  EXPECT_EQ(user.at("history").get<std::string>().size(), history.size());
+}
+
 TEST(SolverSnapshot, RestartContinuesBitForBit) {
   Simulation straight = scene_with_plate();
   straight.run(1500);

@@ -15,5 +15,6 @@ ballast_add_test(protocols_tiny_test
 ballast_add_test(protocols_resume_test SOURCES resume_test.cpp LIBS ballast_test_scenes)
 target_compile_definitions(protocols_resume_test PRIVATE RUN_PROTOCOL="$<TARGET_FILE:run-protocol>")
 add_dependencies(protocols_resume_test run-protocol)
-ballast_add_test(protocols_trends_test SOURCES trends_test.cpp LIBS ballast_test_scenes ballast_analysis
-  LABELS long TIMEOUT 1800)
+ballast_add_test(protocols_trends_test SOURCES trends_test.cpp LIBS ballast_test_scenes ballast_analysis)
+ballast_add_test(protocols_quick_scale_test SOURCES quick_scale_test.cpp LIBS ballast_test_scenes ballast_analysis
+  LABELS long TIMEOUT 7200)

@@ -71,22 +71,22 @@ TEST(Resume, AKilledRunEndsWithTheRecordingOfAnUninterruptedOne) {
   ASSERT_EQ(finish(start(arguments("0.8kN", "whole.h5", "whole.checkpoint", "0"), "whole.log")), 0)
       << text_of("whole.log");
 
-  const pid_t pid = start(arguments("0.8kN", "killed.h5", "killed.checkpoint", "3000"), "killed.log");
+  const pid_t pid = start(arguments("0.8kN", "killed.h5", "killed.checkpoint", "2000"), "killed.log");
   const auto started = std::chrono::steady_clock::now();
   while (!fs::exists("killed.checkpoint") && std::chrono::steady_clock::now() - started < std::chrono::minutes(5))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // somewhere between two checkpoints
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));  // likely between two checkpoints
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   ASSERT_EQ(finish(pid), -SIGKILL);
   ASSERT_TRUE(fs::exists("killed.checkpoint"));
   ASSERT_FALSE(fs::exists("killed.h5")) << "the run finished before it was killed: the test proves nothing";
 
   // A different plan must not continue from this checkpoint.
-  EXPECT_NE(finish(start(arguments("1.2kN", "killed.h5", "killed.checkpoint", "3000"), "refused.log")), 0);
+  EXPECT_NE(finish(start(arguments("1.2kN", "killed.h5", "killed.checkpoint", "2000"), "refused.log")), 0);
   EXPECT_NE(text_of("refused.log").find("another test plan"), std::string::npos) << text_of("refused.log");
   EXPECT_FALSE(fs::exists("killed.h5"));
 
-  ASSERT_EQ(finish(start(arguments("0.8kN", "killed.h5", "killed.checkpoint", "3000"), "resumed.log")), 0)
+  ASSERT_EQ(finish(start(arguments("0.8kN", "killed.h5", "killed.checkpoint", "2000"), "resumed.log")), 0)
       << text_of("resumed.log");
   EXPECT_NE(text_of("resumed.log").find("resuming from"), std::string::npos);
   EXPECT_FALSE(fs::exists("killed.checkpoint"));  // removed once the recording is written

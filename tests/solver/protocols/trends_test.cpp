@@ -24,13 +24,17 @@ Recording run(const Study& study, const Material& m, const TestPlan& plan) {
   return run_test(scenes::rig(study, tiny, m, "cdm"), plan, {}).recording;
 }
 
-// B's window: the paper's 15-25 kN scaled by the tiny box's area (0.04).
+// B's window: the paper's 15-25 kN scaled by the tiny box's area (0.04). The slope of the last
+// (reloading) branch: the tiny specimen's virgin branch is ruled by clumps falling into gaps.
 double slope(const Recording& r) {
   analysis::CompressionSettings s;
   s.force_lo = 0.6e3;
   s.force_hi = 1.0e3;
   s.settlement_force = 0.7e3;
-  return analysis::compression_metrics(r.values(channel::normal_force), r.values(channel::vertical_path), s).stiffness;
+  const analysis::CompressionMetrics m =
+      analysis::compression_metrics(r.values(channel::normal_force), r.values(channel::vertical_path), s);
+  EXPECT_EQ(m.branch_stiffness.size(), 2u);  // the tiny programme's two cycles
+  return m.branch_stiffness.back().value_or(0.0);
 }
 
 TEST(Trends, CompressionSlopeGrowsWithYoungsModulus) {

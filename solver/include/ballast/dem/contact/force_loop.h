@@ -23,6 +23,8 @@
 #include "ballast/dem/model/spheres.h"
 #include "ballast/dem/parallel.h"
 
+#include <omp.h>
+
 namespace ballast::dem {
 
 struct ForceContext {
@@ -43,9 +45,9 @@ class ForceLoop {
 
 namespace detail {
 
+// A pair that is not a contact keeps zero slots: cleared once when its contact ends, then left alone.
 inline void clear_slot(PairList& pl, std::size_t p) {
   pl.force[p].setZero();
-  pl.torque_first[p].setZero();
   pl.torque_second[p].setZero();
   pl.normal_force[p] = 0;
   pl.normal_stiffness[p] = 0;
@@ -93,47 +95,75 @@ class LawForceLoop final : public ForceLoop {
   typename Law::Params params_;
 };
 
+namespace detail {
+
+// The first pair of the row that holds pair q (or q itself at a row start): thread ranges start there.
+inline std::size_t row_start(const PairList& pl, std::size_t q) {
+  while (q > 0 && q < pl.size() && pl.first[q] == pl.first[q - 1]) ++q;
+  return q;
+}
+
+}  // namespace detail
+
 template <class Law>
 void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) const {
   const Spheres& s = ctx.spheres;
-  const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
-  for (std::ptrdiff_t p = 0; p < n; ++p) {
-    const std::uint32_t i = pl.first[p], j = pl.second[p];
-    ContactState& st = pl.state[p];
-    const Vec3 d = s.position[j] - s.position[i];
-    const double r1 = s.radius[i], r2 = s.radius[j];
-    const double d2 = d.squaredNorm();
-    // Far apart: no square root needed to know (the factor keeps touching pairs on the exact test).
-    if (!in_contact(st) && d2 > (r1 + r2) * (r1 + r2) * (1 + 1e-9)) {
-      detail::clear_slot(pl, p);
-      continue;
+  const std::size_t n = pl.size();
+  pl.row_force.resize(s.size());
+  pl.row_torque.resize(s.size());
+#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs)
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = detail::row_start(pl, n * t / threads), end = detail::row_start(pl, n * (t + 1) / threads);
+    Vec3 row_force = Vec3::Zero(), row_torque = Vec3::Zero();
+    for (std::size_t p = begin; p < end; ++p) {
+      const std::uint32_t i = pl.first[p], j = pl.second[p];
+      ContactState& st = pl.state[p];
+      const Vec3 d = s.position[j] - s.position[i];
+      const double r1 = s.radius[i], r2 = s.radius[j];
+      const double d2 = d.squaredNorm();
+      // Far apart: no square root needed to know (the factor keeps touching pairs on the exact test).
+      ContactInput in;
+      double dist = 0;
+      if (!in_contact(st) && d2 > (r1 + r2) * (r1 + r2) * (1 + 1e-9)) {
+        in.overlap = -1;
+      } else {
+        dist = std::sqrt(d2);
+        in.overlap = r1 + r2 - dist;
+      }
+      if (in.overlap < 0) {
+        if (in_contact(st)) {  // YADE erases the interaction and its history
+          st = ContactState{};
+          detail::clear_slot(pl, p);
+        }
+      } else {
+        // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new
+        // contact, yielding exactly at sigma_max) then fall the same way.
+        in.normal = d / dist;
+        const Vec3 v_rel = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], r1, s.velocity[j],
+                                                     s.angular_velocity[j], r2, in.overlap, in.normal);
+        detail::fill_kinematics(in, st, v_rel, s.velocity[j] - s.velocity[i], s.angular_velocity[i],
+                                s.angular_velocity[j], ctx.dt);
+        in.reduced_mass = detail::reduced_mass(s.inverse_mass[i], s.inverse_mass[j]);
+        const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
+        st.normal = in.normal;
+        const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
+        const Vec3 nf = in.normal.cross(f);
+        pl.force[p] = f;
+        pl.torque_second[p] = (r2 - 0.5 * in.overlap) * nf;
+        pl.normal_force[p] = out.normal_force;
+        pl.normal_stiffness[p] = out.kn;
+        row_force += f;
+        row_torque += (r1 - 0.5 * in.overlap) * nf;
+      }
+      if (p + 1 == end || pl.first[p + 1] != i) {
+        pl.row_force[i] = row_force;
+        pl.row_torque[i] = row_torque;
+        row_force.setZero();
+        row_torque.setZero();
+      }
     }
-    const double dist = std::sqrt(d2);
-    ContactInput in;
-    in.overlap = r1 + r2 - dist;
-    if (in.overlap < 0) {  // apart, or YADE erases the interaction and its history with it
-      st = ContactState{};
-      detail::clear_slot(pl, p);
-      continue;
-    }
-    // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new contact,
-    // yielding exactly at sigma_max) then fall the same way.
-    in.normal = d / dist;
-    const Vec3 v_rel = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], r1, s.velocity[j],
-                                                 s.angular_velocity[j], r2, in.overlap, in.normal);
-    detail::fill_kinematics(in, st, v_rel, s.velocity[j] - s.velocity[i], s.angular_velocity[i],
-                            s.angular_velocity[j], ctx.dt);
-    in.reduced_mass = detail::reduced_mass(s.inverse_mass[i], s.inverse_mass[j]);
-    const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
-    st.normal = in.normal;
-    const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
-    const Vec3 nf = in.normal.cross(f);
-    pl.force[p] = f;
-    pl.torque_first[p] = (r1 - 0.5 * in.overlap) * nf;
-    pl.torque_second[p] = (r2 - 0.5 * in.overlap) * nf;
-    pl.normal_force[p] = out.normal_force;
-    pl.normal_stiffness[p] = out.kn;
   }
 }
 
@@ -149,8 +179,10 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
     const double r = s.radius[k];
     const WallGap gap = wall_gap(w, s.position[k], r);
     if (!gap.valid || gap.overlap < 0) {
-      st = ContactState{};
-      detail::clear_slot(pl, p);
+      if (in_contact(st)) {  // the contact ends, and its history with it
+        st = ContactState{};
+        detail::clear_slot(pl, p);
+      }
       continue;
     }
     ContactInput in;
@@ -165,7 +197,6 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
     st.normal = in.normal;
     const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
     pl.force[p] = f;
-    pl.torque_first[p].setZero();
     pl.torque_second[p] = gap.distance * in.normal.cross(f);
     pl.normal_force[p] = out.normal_force;
     pl.normal_stiffness[p] = out.kn;

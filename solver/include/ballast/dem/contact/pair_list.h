@@ -20,10 +20,13 @@ struct PairList {
   std::vector<ContactState> state;
   // Last force evaluation; zero where the pair does not touch.
   std::vector<Vec3> force;               // N, on body `first` (YADE's f); body `second` gets -f
-  std::vector<Vec3> torque_first;        // N m, on body `first` about its centre
   std::vector<Vec3> torque_second;       // N m, on body `second` about its centre
   std::vector<double> normal_force;      // N, >= 0
   std::vector<double> normal_stiffness;  // N/m, the law's kn
+  // Sphere pairs only, per sphere s with pairs whose first is s: the sums of f and of the torques
+  // on s over those pairs, in list order. The contact pass sums each such row as it goes (a thread
+  // owns whole rows), so the per-sphere gather reads one entry instead of the row.
+  std::vector<Vec3> row_force, row_torque;
 
   std::size_t size() const { return first.size(); }
   void resize(std::size_t n) {
@@ -32,7 +35,6 @@ struct PairList {
     type.resize(n);
     state.resize(n);
     force.assign(n, Vec3::Zero());
-    torque_first.assign(n, Vec3::Zero());
     torque_second.assign(n, Vec3::Zero());
     normal_force.assign(n, 0.0);
     normal_stiffness.assign(n, 0.0);

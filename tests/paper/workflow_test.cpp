@@ -36,6 +36,8 @@ class PaperWorkflow : public ::testing::Test {
     fs::create_directory_symlink(kSource / "pipeline", work_ / "pipeline");
     fs::create_directory_symlink(kSource / "paper" / "figures", work_ / "paper" / "figures");
     fs::create_symlink(kSource / "paper" / "reference.json", work_ / "paper" / "reference.json");
+    fs::create_directories(work_ / "data");
+    fs::create_symlink(kSource / "data" / "surrogate-targets.json", work_ / "data" / "surrogate-targets.json");
     fs::create_directory_symlink(kBuild, work_ / "build" / "release");
   }
   static void TearDownTestSuite() {

@@ -121,7 +121,8 @@ TEST_F(PaperWorkflow, QuickRunThenOneEditRerunsExactlyItsDependants) {
   // Expected: every job of the Kieselkalk model, the three per-model config files (rewritten, two of
   // them byte-identical, which stops their dependants), the tables, Fig. 10 and the report.
   for (const std::string& key : ran) {
-    const bool kieselkalk_job = key.find("kieselkalk_cdm") != std::string::npos;
+    // model=kieselkalk_cdm, or ballast=kieselkalk for the comparisons with its recordings
+    const bool kieselkalk_job = key.find("kieselkalk") != std::string::npos;
     const bool expected_shared = key.starts_with("model_config") || key.starts_with("tables") ||
                                  key.starts_with("fig10") || key.starts_with("report");
     EXPECT_TRUE(kieselkalk_job || expected_shared) << "unexpected rerun: " << key;

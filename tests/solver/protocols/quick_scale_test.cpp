@@ -59,17 +59,22 @@ TEST(QuickScale, CompressionHoldsAndHalvingTheRateChangesBLittle) {
   window.force_lo = 0.16 * 15e3;
   window.force_hi = 0.16 * 25e3;
   window.settlement_force = 0.16 * 17.5e3;
-  double b[2];
+  double b[2], reloading[2];
   for (int k = 0; k < 2; ++k) {
     const Study study = at_rate(k == 0 ? 1.0 : 0.5);
     Watch watch;
     const Recording r = run_test(scenes::rig(study, quick, study.material("calcite"), "cdm"), compression_plan(study),
                                  watch.control())
                             .recording;
-    b[k] = analysis::compression_metrics(r.values(channel::normal_force), r.values(channel::vertical_path), window)
-               .stiffness;
+    const analysis::CompressionMetrics m =
+        analysis::compression_metrics(r.values(channel::normal_force), r.values(channel::vertical_path), window);
+    b[k] = m.stiffness;
+    reloading[k] = m.branch_stiffness.empty() ? 0.0 : m.branch_stiffness.back().value_or(0.0);
     const std::string tag = k == 0 ? "" : "_half_rate";
     RecordProperty("B_N_per_m" + tag, std::to_string(b[k]));
+    // B is fitted over the loading branches; the loose specimen's first (virgin) branch, where clumps
+    // rearrange, dominates it. The last (reloading) branch's slope is recorded beside it.
+    RecordProperty("last_branch_slope_N_per_m" + tag, std::to_string(reloading[k]));
     RecordProperty("largest_inertial_number" + tag, std::to_string(largest(r.values(channel::inertial_number))));
     RecordProperty("worst_hold_deviation" + tag, std::to_string(watch.worst_hold));
     EXPECT_EQ(watch.escapes, 0u);
@@ -77,6 +82,7 @@ TEST(QuickScale, CompressionHoldsAndHalvingTheRateChangesBLittle) {
     EXPECT_LT(watch.worst_hold, 0.01);
   }
   RecordProperty("B_relative_change", std::to_string(relative_change(b[0], b[1])));
+  RecordProperty("last_branch_slope_relative_change", std::to_string(relative_change(reloading[0], reloading[1])));
   EXPECT_LT(relative_change(b[0], b[1]), 0.03);
 }
 

@@ -126,7 +126,7 @@ std::optional<OtherRun> run_liggghts(const Simulation& sim, const BenchSetup& se
        << "run " << setup.warmup << "\nrun " << setup.steps << "\n";
   }
   const std::string command = "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(setup.threads) +
-                              " liggghts -echo none -in " + input.string() + " > " + log.string() + " 2>&1";
+                              " liggghts -echo none -log none -in " + input.string() + " > " + log.string() + " 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::fprintf(stderr, "dem-bench: liggghts failed, see %s\n", log.c_str());
     return std::nullopt;

@@ -150,6 +150,7 @@ SpecimenRecipe parse_specimen(ObjectReader r) {
   s.precompaction_speed = p.positive("speed", "velocity");
   s.precompaction_force = p.positive("force", "force");
   s.precompaction_max_cycles = static_cast<int>(p.integer("max_cycles", 0));
+  if (p.has("friction")) s.precompaction_friction = p.positive("friction", "dimensionless");
   p.finish();
   r.finish();
   return s;

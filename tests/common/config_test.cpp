@@ -151,6 +151,16 @@ TEST(Config, PhysicallyInvalidValues) {
   expect_error(doc, {"/materials/calcite/beta", "both"});
 }
 
+// The pre-compaction friction is optional: absent, the ballast keeps its own friction.
+TEST(Config, PrecompactionFrictionIsOptionalAndChecked) {
+  EXPECT_FALSE(ballast::load_study(kPaper).specimen.precompaction_friction.has_value());
+  auto doc = paper_json();
+  doc["specimen"]["precompaction"]["friction"] = 0.2;
+  EXPECT_DOUBLE_EQ(ballast::parse_study(doc, "test.json").specimen.precompaction_friction.value(), 0.2);
+  doc["specimen"]["precompaction"]["friction"] = -0.1;
+  expect_error(doc, {"/specimen/precompaction/friction", "> 0"});
+}
+
 TEST(Config, MissingKeyAndDanglingReference) {
   auto doc = paper_json();
   doc["shear"].erase("speed");

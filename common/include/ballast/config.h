@@ -59,6 +59,9 @@ struct SpecimenRecipe {
   double precompaction_speed = 0;    // m/s
   double precompaction_force = 0;    // N, upper force of a pre-compaction cycle
   int precompaction_max_cycles = 0;
+  // mu of the ballast while the plate cycles; none: the ballast's own (the paper states a lowered
+  // friction only for settling).
+  std::optional<double> precompaction_friction;
   bool operator==(const SpecimenRecipe&) const = default;
 };
 

@@ -78,7 +78,14 @@ Specimen make_specimen(const SpecimenSettings& settings, const SpecimenCloud& cl
   pc.target_porosity = recipe.target_porosity;
   pc.max_cycles = recipe.precompaction_max_cycles;
   pc.solid_volume = count * clump.volume;
+  const Material ballast_material = sim.materials()[ballast];
+  if (recipe.precompaction_friction) {
+    Material lowered = ballast_material;
+    lowered.friction = *recipe.precompaction_friction;
+    sim.set_material(ballast, lowered);
+  }
   const PrecompactResult compacted = precompact(sim, sp.box, pc, progress);
+  sim.set_material(ballast, ballast_material);
 
   SpecimenInfo& info = sp.info;
   info.model = settings.model;

@@ -67,6 +67,21 @@ TEST(SpecimenMake, SnapshotKeepsTheSpecimenAndItsRecord) {
     ASSERT_EQ(loaded.spheres().position[k], sp.sim.spheres().position[k]);
 }
 
+// Sect. 3.3 lowers the friction for settling only; a configured pre-compaction friction acts while
+// the plate cycles and the specimen leaves with the ballast's own friction either way.
+TEST(SpecimenMake, PrecompactionFrictionActsOnlyWhileThePlateCycles) {
+  SpecimenSettings s = testing::small_specimen_settings(1);
+  const Specimen own = make_specimen(s, specimen_cloud(s.clump, s.recipe, s.ballast.density, 1));
+  s.recipe.precompaction_friction = 0.05;  // the laws refuse mu = 0
+  const Specimen slippery = make_specimen(s, specimen_cloud(s.clump, s.recipe, s.ballast.density, 1));
+  EXPECT_EQ(own.sim.materials()[0].friction, s.ballast.friction);
+  EXPECT_EQ(slippery.sim.materials()[0].friction, s.ballast.friction);
+  // Same cloud and settling, so the first cycle is where the two part: slippery clumps pack closer.
+  ASSERT_FALSE(own.info.cycle_porosity.empty());
+  ASSERT_FALSE(slippery.info.cycle_porosity.empty());
+  EXPECT_LT(slippery.info.cycle_porosity.front(), own.info.cycle_porosity.front());
+}
+
 TEST(SpecimenMake, UnknownModelIsAConfigError) {
   const Study study = load_study(BALLAST_SOURCE_DIR "/config/paper.json");
   EXPECT_THROW(specimen_settings(study, "granite", 1), ConfigError);

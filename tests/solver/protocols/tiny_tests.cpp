@@ -108,7 +108,9 @@ TEST(TinyShear, HoldsTheNormalLoadWhileShearingKeepsTheSpheresInAndRecordsTheSch
   // The lower frame stops after 5 mm (tiny profile's path), within one step at full speed.
   EXPECT_NEAR(s.back(), 5e-3, 1e-3 / 60 * 1000 * r.final_state.time_step() * 1.01);
   EXPECT_DOUBLE_EQ(rec.values(channel::vertical_path).front(), 0.0);  // zero at the start of shearing
-  // The specimen resists being sheared: the median shear force over the second half of the path.
+  // The specimen resists being sheared: the median shear force over the second half of the path is
+  // above 0.2 x the normal load, a friction angle of 11 deg, far below what clumps of mu = 0.45 mobilise
+  // (the paper's Table 4: 53-65 deg).
   std::vector<double> resisting;
   for (std::size_t k = 0; k < s.size(); ++k)
     if (s[k] >= 2.5e-3) resisting.push_back(rec.values(channel::shear_force)[k]);

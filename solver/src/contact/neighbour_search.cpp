@@ -160,6 +160,16 @@ double largest_group_displacement(std::span<const WallGroup> groups, const Neigh
   return d;
 }
 
+void estimate_cost(PairList& spheres) {
+  // Measured on the benchmark packing (bench/solver/dem-bench): a touching pair costs about
+  // touching_cost times a listed pair that does not touch.
+  constexpr std::uint32_t listed_cost = 1, touching_cost = 6;
+  spheres.cost.resize(spheres.size() + 1);
+  spheres.cost[0] = 0;
+  for (std::size_t p = 0; p < spheres.size(); ++p)
+    spheres.cost[p + 1] = spheres.cost[p] + (in_contact(spheres.state[p]) ? touching_cost : listed_cost);
+}
+
 Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t n) {
   Incidence inc;
   inc.first_begin.assign(n + 1, 0);
@@ -197,6 +207,7 @@ void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                            [](Candidate a, Candidate b) {
                              return a.second < b.second || (a.second == b.second && a.first < b.first);
                            });
+  estimate_cost(lists.spheres);
   lists.incidence = build_incidence(lists.spheres, lists.walls, spheres.size());
   lists.reference.sphere_position = spheres.position;
   lists.reference.group_displacement.resize(groups.size());

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ballast/dem/contact/force_loop.h"
+#include "ballast/dem/contact/neighbour_search.h"
 #include "scenes.h"
 
 namespace ballast::dem {
@@ -63,6 +65,28 @@ TEST(SolverNeighbourSearch, EveryTouchingPairIsListedBetweenRebuilds) {
   }
   EXPECT_GT(touching_seen, 5000u);  // ~100 touching sphere pairs in each of 100 samples
   EXPECT_GT(sim.list_builds(), 5u);
+}
+
+// Rows of 4, 4 and 2 pairs (first = 0, 1, 2); only row 0 touches. At equal counts two threads would
+// split at pair 5, inside row 1, moved to its end (8): 8 of 10 pairs and all the contacts on thread 0.
+// At equal cost (row 0: 4 x 6, rows 1-2: 6 x 1; total 30, half 15) thread 1 starts at row 1 (pair 4).
+TEST(SolverNeighbourSearch, ThreadsSplitTheContactPassAtEqualCostOnRowBoundaries) {
+  PairList pl;
+  pl.resize(10);
+  const std::uint32_t first[10] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2};
+  for (std::size_t p = 0; p < 10; ++p) {
+    pl.first[p] = first[p];
+    pl.second[p] = static_cast<std::uint32_t>(3 + p);
+    if (p < 4) pl.state[p].normal = Vec3::UnitZ();
+  }
+  EXPECT_EQ(detail::thread_start(pl, 1, 2), 8u);  // no cost yet: equal counts
+  estimate_cost(pl);
+  ASSERT_EQ(pl.cost.size(), 11u);
+  EXPECT_EQ(pl.cost.back(), 30u);
+  EXPECT_EQ(detail::thread_start(pl, 0, 2), 0u);
+  EXPECT_EQ(detail::thread_start(pl, 1, 2), 4u);
+  EXPECT_EQ(detail::thread_start(pl, 2, 2), 10u);
+  EXPECT_EQ(detail::thread_start(pl, 1, 3), 4u);  // a third of 30 lies in row 0: rounded to its end
 }
 
 }  // namespace

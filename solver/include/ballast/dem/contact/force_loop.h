@@ -8,6 +8,7 @@
 // a wall), the ratcheting-free relative velocity with YADE's factor (R1+R2)/(R1+R2-delta), and the
 // tilt and twist axes from the previous step's normal. A pair becomes a contact when it touches
 // (YADE 2023.02a: (R1+R2)^2 - d^2 >= 0, a wall at zero gap) and ends when the overlap is negative.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <span>
@@ -103,6 +104,15 @@ inline std::size_t row_start(const PairList& pl, std::size_t q) {
   return q;
 }
 
+// Where thread t of `threads` starts: at the t-th equal share of the list's cost where it has one.
+inline std::size_t thread_start(const PairList& pl, std::size_t t, std::size_t threads) {
+  const std::size_t n = pl.size();
+  if (pl.cost.size() != n + 1) return row_start(pl, n * t / threads);
+  const std::uint64_t share = static_cast<std::uint64_t>(pl.cost.back()) * t / threads;
+  const auto at = std::lower_bound(pl.cost.begin(), pl.cost.end(), share);
+  return row_start(pl, std::min(n, static_cast<std::size_t>(at - pl.cost.begin())));
+}
+
 }  // namespace detail
 
 template <class Law>
@@ -115,7 +125,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
   {
     const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t begin = detail::row_start(pl, n * t / threads), end = detail::row_start(pl, n * (t + 1) / threads);
+    const std::size_t begin = detail::thread_start(pl, t, threads), end = detail::thread_start(pl, t + 1, threads);
     Vec3 row_force = Vec3::Zero(), row_torque = Vec3::Zero();
     for (std::size_t p = begin; p < end; ++p) {
       const std::uint32_t i = pl.first[p], j = pl.second[p];

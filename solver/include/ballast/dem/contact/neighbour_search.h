@@ -42,6 +42,9 @@ void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                    std::span<const WallGroup> groups, double skin, const PairTypeFn& sphere_type,
                    const PairTypeFn& wall_type, NeighbourLists& lists);
 
+// Sets spheres.cost from which pairs touch now (PairList::cost).
+void estimate_cost(PairList& spheres);
+
 // The incidence of pairs on spheres from lists that are sorted as PairList requires.
 Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t sphere_count);
 

@@ -27,6 +27,12 @@ struct PairList {
   // on s over those pairs, in list order. The contact pass sums each such row as it goes (a thread
   // owns whole rows), so the per-sphere gather reads one entry instead of the row.
   std::vector<Vec3> row_force, row_torque;
+  // Sphere pairs only: cost[p] is the estimated cost of pairs [0, p) of the contact pass (a touching
+  // pair costs several times a listed one), set when the list is built. Threads split the pass at
+  // equal cost, not at equal pair counts: pairs are in sphere order, spheres were made layer by layer,
+  // so the lower, denser part of a packing holds most contacts (59 % of them in the first half of the
+  // benchmark packing's list). Empty: split at equal counts. The split never changes a result.
+  std::vector<std::uint32_t> cost;
 
   std::size_t size() const { return first.size(); }
   void resize(std::size_t n) {

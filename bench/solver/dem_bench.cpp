@@ -31,8 +31,9 @@ struct Row {
 };
 
 Row time_ours(const std::filesystem::path& packing_file, const std::string& law, const ballast::Study& study,
-              int threads, std::uint64_t steps, double skin) {
+              int threads, std::uint64_t steps, double skin, const std::string& split) {
   omp_set_num_threads(threads);
+  parallel_thresholds().balance_by_cost = split == "cost";
   Simulation sim = Simulation::load_snapshot(packing_file, nullptr, law);
   if (law == "cdm") sim.set_material(sim.material_id("calcite_hm"), [&] {
     ballast::Material m = study.material("calcite");
@@ -44,7 +45,7 @@ Row time_ours(const std::filesystem::path& packing_file, const std::string& law,
   if (skin > 0) sim.set_skin(skin);
   sim.run(200);  // warm caches and lists
   const std::uint64_t builds = sim.list_builds();
-  Row r{"ballast dem-bench (" + law + ")", threads, steps, sim.spheres().size(), {}, {}};
+  Row r{"ballast (" + law + ", split " + split + ")", threads, steps, sim.spheres().size(), {}, {}};
   r.time = timed([&] { sim.run(steps); });
   const ContactStatistics st = sim.contact_statistics();
   r.note = std::to_string(st.contacts) + " contacts, " + std::to_string(sim.sphere_pairs().size() + sim.wall_pairs().size()) +
@@ -54,10 +55,10 @@ Row time_ours(const std::filesystem::path& packing_file, const std::string& law,
 
 void print(const std::vector<Row>& rows) {
   const double ours = rows.front().rate();
-  std::printf("\n%-34s %7s %7s %8s %9s %9s %12s %8s  %s\n", "engine", "threads", "spheres", "steps", "wall [s]",
+  std::printf("\n%-36s %7s %7s %8s %9s %9s %12s %8s  %s\n", "engine", "threads", "spheres", "steps", "wall [s]",
               "cpu [s]", "sphere-st/s", "vs ours", "notes");
   for (const Row& r : rows)
-    std::printf("%-34s %7d %7zu %8llu %9.2f %9.2f %12.3e %8.3f  %s\n", r.engine.c_str(), r.threads, r.spheres,
+    std::printf("%-36s %7d %7zu %8llu %9.2f %9.2f %12.3e %8.3f  %s\n", r.engine.c_str(), r.threads, r.spheres,
                 static_cast<unsigned long long>(r.steps), r.time.wall, r.time.cpu, r.rate(), r.rate() / ours,
                 r.note.c_str());
 }
@@ -72,12 +73,19 @@ int main(int argc, char** argv) {
   std::vector<std::string> laws{"hertz_mindlin"};
   bool yade = false, liggghts = false;
   double skin = 0;
+  std::vector<std::string> splits{"cost"};
   app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
   app.add_option("--config", config, "study configuration (clump, box, materials)")->capture_default_str();
   app.add_option("--steps", steps, "timed steps per run")->capture_default_str();
   app.add_option("--threads", threads, "thread counts to time")->delimiter(',')->capture_default_str();
   app.add_option("--laws", laws, "contact laws to time (hertz_mindlin, cdm)")->delimiter(',')->capture_default_str();
   app.add_option("--skin", skin, "Verlet skin of our engine (m); 0: the packing's (0.5 mm)");
+  app.add_option("--split", splits,
+                 "how threads share the contact pass: cost (equal estimated cost, the engine's default), count "
+                 "(equal pair counts); several are timed side by side")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"cost", "count"}))
+      ->capture_default_str();
   app.add_flag("--yade", yade, "also time YADE (yade -j<threads>) on the same packing and step");
   app.add_flag("--liggghts", liggghts, "also time LIGGGHTS (mpirun -np <threads>) on the same packing and step");
   CLI11_PARSE(app, argc, argv);
@@ -94,10 +102,12 @@ int main(int argc, char** argv) {
     }
     std::vector<Row> rows;
     for (const auto& law : laws)
-      for (int t : threads) {
-        rows.push_back(time_ours(packing_file, law, study, t, steps, skin));
-        std::fprintf(stderr, "  %s, %d threads: %.3e sphere-steps/s\n", law.c_str(), t, rows.back().rate());
-      }
+      for (int t : threads)
+        for (const auto& split : splits) {
+          rows.push_back(time_ours(packing_file, law, study, t, steps, skin, split));
+          std::fprintf(stderr, "  %s, %d threads, split by %s: %.3e sphere-steps/s\n", law.c_str(), t, split.c_str(),
+                       rows.back().rate());
+        }
     const Simulation sim = Simulation::load_snapshot(packing_file);
     for (int t : threads) {
       const BenchSetup setup{work, steps, 200, t};

@@ -87,6 +87,9 @@ TEST(SolverNeighbourSearch, ThreadsSplitTheContactPassAtEqualCostOnRowBoundaries
   EXPECT_EQ(detail::thread_start(pl, 1, 2), 4u);
   EXPECT_EQ(detail::thread_start(pl, 2, 2), 10u);
   EXPECT_EQ(detail::thread_start(pl, 1, 3), 4u);  // a third of 30 lies in row 0: rounded to its end
+  parallel_thresholds().balance_by_cost = false;
+  EXPECT_EQ(detail::thread_start(pl, 1, 2), 8u);
+  parallel_thresholds().balance_by_cost = true;
 }
 
 }  // namespace

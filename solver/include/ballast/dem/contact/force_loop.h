@@ -104,10 +104,11 @@ inline std::size_t row_start(const PairList& pl, std::size_t q) {
   return q;
 }
 
-// Where thread t of `threads` starts: at the t-th equal share of the list's cost where it has one.
+// Where thread t of `threads` starts: at the t-th equal share of the list's cost where it has one
+// (and balancing by cost is on), else at the t-th equal share of its pairs.
 inline std::size_t thread_start(const PairList& pl, std::size_t t, std::size_t threads) {
   const std::size_t n = pl.size();
-  if (pl.cost.size() != n + 1) return row_start(pl, n * t / threads);
+  if (pl.cost.size() != n + 1 || !parallel_thresholds().balance_by_cost) return row_start(pl, n * t / threads);
   const std::uint64_t share = static_cast<std::uint64_t>(pl.cost.back()) * t / threads;
   const auto at = std::lower_bound(pl.cost.begin(), pl.cost.end(), share);
   return row_start(pl, std::min(n, static_cast<std::size_t>(at - pl.cost.begin())));

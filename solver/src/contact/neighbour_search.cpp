@@ -160,14 +160,17 @@ double largest_group_displacement(std::span<const WallGroup> groups, const Neigh
   return d;
 }
 
-void estimate_cost(PairList& spheres) {
+void mark_contacts(PairList& spheres) {
   // Measured on the benchmark packing (bench/solver/dem-bench): a touching pair costs about
   // touching_cost times a listed pair that does not touch.
   constexpr std::uint32_t listed_cost = 1, touching_cost = 6;
+  spheres.touching.resize(spheres.size());
   spheres.cost.resize(spheres.size() + 1);
   spheres.cost[0] = 0;
-  for (std::size_t p = 0; p < spheres.size(); ++p)
-    spheres.cost[p + 1] = spheres.cost[p] + (in_contact(spheres.state[p]) ? touching_cost : listed_cost);
+  for (std::size_t p = 0; p < spheres.size(); ++p) {
+    spheres.touching[p] = in_contact(spheres.state[p]);
+    spheres.cost[p + 1] = spheres.cost[p] + (spheres.touching[p] ? touching_cost : listed_cost);
+  }
 }
 
 Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t n) {
@@ -207,7 +210,7 @@ void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                            [](Candidate a, Candidate b) {
                              return a.second < b.second || (a.second == b.second && a.first < b.first);
                            });
-  estimate_cost(lists.spheres);
+  mark_contacts(lists.spheres);
   lists.incidence = build_incidence(lists.spheres, lists.walls, spheres.size());
   lists.reference.sphere_position = spheres.position;
   lists.reference.group_displacement.resize(groups.size());

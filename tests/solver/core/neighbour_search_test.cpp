@@ -80,7 +80,7 @@ TEST(SolverNeighbourSearch, ThreadsSplitTheContactPassAtEqualCostOnRowBoundaries
     if (p < 4) pl.state[p].normal = Vec3::UnitZ();
   }
   EXPECT_EQ(detail::thread_start(pl, 1, 2), 8u);  // no cost yet: equal counts
-  estimate_cost(pl);
+  mark_contacts(pl);
   ASSERT_EQ(pl.cost.size(), 11u);
   EXPECT_EQ(pl.cost.back(), 30u);
   EXPECT_EQ(detail::thread_start(pl, 0, 2), 0u);

@@ -1,5 +1,7 @@
 #include "scenes.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -95,6 +97,17 @@ std::filesystem::path config_file(Scale scale, const nlohmann::json& patch) {
 
 RiggedTest rig(const Study& study, Scale scale, const Material& material, const std::string& law, std::uint64_t seed) {
   return rig_test(specimen(scale, seed), rig_setup(study, material, law));
+}
+
+ServoCheck shear_servo(const Recording& shear, double load, double cap) {
+  const auto& inertial = shear.values(channel::inertial_number);
+  const auto& force = shear.values(channel::normal_force);
+  ServoCheck s;
+  for (std::size_t k = 0; k < shear.length(); ++k) {
+    if (inertial[k] > cap) ++s.avalanche_samples;
+    else s.worst = std::max(s.worst, std::abs(force[k] - load) / load);
+  }
+  return s;
 }
 
 }  // namespace ballast::dem::scenes

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ballast/config.h"
+#include "ballast/recording.h"
 #include "ballast/dem/protocols/test_plan.h"
 #include "ballast/dem/protocols/test_rig.h"
 #include "ballast/dem/simulation.h"
@@ -32,5 +33,15 @@ std::filesystem::path config_file(Scale scale, const nlohmann::json& patch = nlo
 // The scale's specimen rigged for a test of `material` under `law` with `study`'s settings.
 RiggedTest rig(const Study& study, Scale scale, const Material& material, const std::string& law,
                std::uint64_t seed = 1);
+
+// How well a servo held its target. Small specimens give way in avalanches: clumps snap past each
+// other faster than the servo's inertial-number cap lets the plate follow. The force is judged where
+// the specimen is quasi-static (inertial number at most the cap); the other samples are counted.
+struct ServoCheck {
+  double worst = 0;                   // largest |F_n - target| / target over quasi-static samples
+  std::size_t avalanche_samples = 0;  // samples with an inertial number above the cap
+};
+// The normal force of a shear test against its constant load.
+ServoCheck shear_servo(const Recording& shear, double load, double cap);
 
 }  // namespace ballast::dem::scenes

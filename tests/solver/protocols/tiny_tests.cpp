@@ -81,24 +81,12 @@ TEST(TinyShear, HoldsTheNormalLoadWhileShearingKeepsTheSpheresInAndRecordsTheSch
   const double load = 0.8e3;
   const TestResult r = run_test(scenes::rig(study, scenes::Scale::tiny, study.material("calcite"), "cdm"), shear_plan(study, load), control);
   const Recording& rec = r.recording;
-  // A specimen of some forty clumps shears in avalanches: clumps snap past each other faster than
-  // the servo's inertial-number cap lets the plate follow. The tolerance holds where the specimen is
-  // quasi-static (inertial number under that cap); the avalanches must stay rare.
-  const double cap = study.simulation.servo.max_inertial_number;
-  const auto& inertial = rec.values(channel::inertial_number);
-  double worst = 0;
-  std::size_t avalanche_samples = 0;
-  for (std::size_t k = 0; k < rec.length(); ++k) {
-    if (inertial[k] > cap) {
-      ++avalanche_samples;
-      continue;
-    }
-    worst = std::max(worst, std::abs(rec.values(channel::normal_force)[k] - load) / load);
-  }
-  RecordProperty("worst_shear_deviation", std::to_string(worst));
-  RecordProperty("avalanche_samples", std::to_string(avalanche_samples));
-  EXPECT_LT(worst, 0.02);
-  EXPECT_LT(avalanche_samples, rec.length() / 10);  // 8 of 167 samples when written
+  // Some forty clumps shear in avalanches (scenes::shear_servo).
+  const scenes::ServoCheck servo = scenes::shear_servo(rec, load, study.simulation.servo.max_inertial_number);
+  RecordProperty("worst_shear_deviation", std::to_string(servo.worst));
+  RecordProperty("avalanche_samples", std::to_string(servo.avalanche_samples));
+  EXPECT_LT(servo.worst, 0.02);
+  EXPECT_LT(servo.avalanche_samples, rec.length() / 10);  // 8 of 167 samples when written
   EXPECT_EQ(escapes, 0u);
   expect_schema(rec, {channel::time, channel::normal_force, channel::vertical_path, channel::shear_path,
                       channel::shear_force, channel::yielding_ratio, channel::sliding_ratio,

@@ -130,43 +130,44 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
     Vec3 row_force = Vec3::Zero(), row_torque = Vec3::Zero();
     for (std::size_t p = begin; p < end; ++p) {
       const std::uint32_t i = pl.first[p], j = pl.second[p];
-      ContactState& st = pl.state[p];
       const Vec3 d = s.position[j] - s.position[i];
       const double r1 = s.radius[i], r2 = s.radius[j];
       const double d2 = d.squaredNorm();
-      // Far apart: no square root needed to know (the factor keeps touching pairs on the exact test).
-      ContactInput in;
-      double dist = 0;
-      if (!in_contact(st) && d2 > (r1 + r2) * (r1 + r2) * (1 + 1e-9)) {
-        in.overlap = -1;
-      } else {
-        dist = std::sqrt(d2);
-        in.overlap = r1 + r2 - dist;
-      }
-      if (in.overlap < 0) {
-        if (in_contact(st)) {  // YADE erases the interaction and its history
-          st = ContactState{};
-          detail::clear_slot(pl, p);
+      // Most listed pairs neither touch nor touched: they need no square root and no read of their
+      // history (the factor keeps touching pairs on YADE's exact test).
+      if (pl.touching[p] || d2 <= (r1 + r2) * (r1 + r2) * (1 + 1e-9)) {
+        ContactState& st = pl.state[p];
+        const double dist = std::sqrt(d2);
+        const double overlap = r1 + r2 - dist;
+        if (overlap < 0) {
+          if (in_contact(st)) {  // YADE erases the interaction and its history
+            st = ContactState{};
+            detail::clear_slot(pl, p);
+          }
+          pl.touching[p] = 0;
+        } else {
+          // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new
+          // contact, yielding exactly at sigma_max) then fall the same way.
+          ContactInput in;
+          in.overlap = overlap;
+          in.normal = d / dist;
+          const Vec3 v_rel = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], r1, s.velocity[j],
+                                                       s.angular_velocity[j], r2, in.overlap, in.normal);
+          detail::fill_kinematics(in, st, v_rel, s.velocity[j] - s.velocity[i], s.angular_velocity[i],
+                                  s.angular_velocity[j], ctx.dt);
+          in.reduced_mass = detail::reduced_mass(s.inverse_mass[i], s.inverse_mass[j]);
+          const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
+          st.normal = in.normal;
+          const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
+          const Vec3 nf = in.normal.cross(f);
+          pl.force[p] = f;
+          pl.torque_second[p] = (r2 - 0.5 * in.overlap) * nf;
+          pl.normal_force[p] = out.normal_force;
+          pl.normal_stiffness[p] = out.kn;
+          pl.touching[p] = 1;
+          row_force += f;
+          row_torque += (r1 - 0.5 * in.overlap) * nf;
         }
-      } else {
-        // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new
-        // contact, yielding exactly at sigma_max) then fall the same way.
-        in.normal = d / dist;
-        const Vec3 v_rel = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], r1, s.velocity[j],
-                                                     s.angular_velocity[j], r2, in.overlap, in.normal);
-        detail::fill_kinematics(in, st, v_rel, s.velocity[j] - s.velocity[i], s.angular_velocity[i],
-                                s.angular_velocity[j], ctx.dt);
-        in.reduced_mass = detail::reduced_mass(s.inverse_mass[i], s.inverse_mass[j]);
-        const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
-        st.normal = in.normal;
-        const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
-        const Vec3 nf = in.normal.cross(f);
-        pl.force[p] = f;
-        pl.torque_second[p] = (r2 - 0.5 * in.overlap) * nf;
-        pl.normal_force[p] = out.normal_force;
-        pl.normal_stiffness[p] = out.kn;
-        row_force += f;
-        row_torque += (r1 - 0.5 * in.overlap) * nf;
       }
       if (p + 1 == end || pl.first[p + 1] != i) {
         pl.row_force[i] = row_force;

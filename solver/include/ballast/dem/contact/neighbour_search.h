@@ -42,8 +42,8 @@ void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                    std::span<const WallGroup> groups, double skin, const PairTypeFn& sphere_type,
                    const PairTypeFn& wall_type, NeighbourLists& lists);
 
-// Sets spheres.cost from which pairs touch now (PairList::cost).
-void estimate_cost(PairList& spheres);
+// Sets spheres.touching and spheres.cost from the contact states (PairList).
+void mark_contacts(PairList& spheres);
 
 // The incidence of pairs on spheres from lists that are sorted as PairList requires.
 Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t sphere_count);

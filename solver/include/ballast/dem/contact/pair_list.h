@@ -27,11 +27,14 @@ struct PairList {
   // on s over those pairs, in list order. The contact pass sums each such row as it goes (a thread
   // owns whole rows), so the per-sphere gather reads one entry instead of the row.
   std::vector<Vec3> row_force, row_torque;
-  // Sphere pairs only: cost[p] is the estimated cost of pairs [0, p) of the contact pass (a touching
-  // pair costs several times a listed one), set when the list is built. Threads split the pass at
-  // equal cost, not at equal pair counts: pairs are in sphere order, spheres were made layer by layer,
-  // so the lower, denser part of a packing holds most contacts (59 % of them in the first half of the
-  // benchmark packing's list). Empty: split at equal counts. The split never changes a result.
+  // Sphere pairs only, both set from the states when the list is built (mark_contacts):
+  // touching[p] is in_contact(state[p]) kept by the contact pass, so that it skips a distant pair
+  // without reading its history; cost[p] is the estimated cost of pairs [0, p) of the contact pass
+  // (a touching pair costs several times a listed one). Threads split the pass at equal cost, not
+  // at equal pair counts: pairs are in sphere order, spheres were made layer by layer, so the
+  // lower, denser part of a packing holds most contacts (59 % of them in the first half of the
+  // benchmark packing's list). Empty cost: split at equal counts. The split never changes a result.
+  std::vector<std::uint8_t> touching;
   std::vector<std::uint32_t> cost;
 
   std::size_t size() const { return first.size(); }
@@ -44,6 +47,8 @@ struct PairList {
     torque_second.assign(n, Vec3::Zero());
     normal_force.assign(n, 0.0);
     normal_stiffness.assign(n, 0.0);
+    touching.assign(n, 0);
+    cost.clear();
   }
 };
 

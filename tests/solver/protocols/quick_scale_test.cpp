@@ -117,19 +117,13 @@ struct CompressionWatch {
     return c;
   }
 
-  // As in shear (scenes::shear_servo): a specimen this small gives way in avalanches during holds,
+  // As in shear (scenes::servo_check): a specimen this small gives way in avalanches during holds,
   // and the servo then follows at up to max_speed. The 1 % holds where the specimen is quasi-static.
   scenes::ServoCheck judge(const Recording& rec, double cap, std::size_t* hold_samples) const {
-    const auto& inertial = rec.values(channel::inertial_number);
-    scenes::ServoCheck j;
-    *hold_samples = 0;
-    for (std::size_t k = 0; k < hold_deviation.size() && k < inertial.size(); ++k) {
-      if (hold_deviation[k] < 0) continue;
-      ++*hold_samples;
-      if (inertial[k] > cap) ++j.avalanche_samples;
-      else j.worst = std::max(j.worst, hold_deviation[k]);
-    }
-    return j;
+    std::vector<bool> in_hold;
+    for (double d : hold_deviation) in_hold.push_back(d >= 0);
+    *hold_samples = static_cast<std::size_t>(std::count(in_hold.begin(), in_hold.end(), true));
+    return scenes::servo_check(rec.values(channel::inertial_number), in_hold, hold_deviation, cap);
   }
 };
 

@@ -99,15 +99,26 @@ RiggedTest rig(const Study& study, Scale scale, const Material& material, const 
   return rig_test(specimen(scale, seed), rig_setup(study, material, law));
 }
 
-ServoCheck shear_servo(const Recording& shear, double load, double cap) {
-  const auto& inertial = shear.values(channel::inertial_number);
-  const auto& force = shear.values(channel::normal_force);
-  ServoCheck s;
-  for (std::size_t k = 0; k < shear.length(); ++k) {
-    if (inertial[k] > cap) ++s.avalanche_samples;
-    else s.worst = std::max(s.worst, std::abs(force[k] - load) / load);
+ServoCheck servo_check(const std::vector<double>& inertial, const std::vector<bool>& judged,
+                       const std::vector<double>& deviation, double cap) {
+  ServoCheck c;
+  const std::size_t n = std::min({inertial.size(), judged.size(), deviation.size()});
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!judged[k]) continue;
+    if (inertial[k] > cap) {
+      ++c.avalanche_samples;
+      continue;
+    }
+    const bool calm = (k == 0 || inertial[k - 1] <= cap) && (k + 1 == n || inertial[k + 1] <= cap);
+    if (calm) c.worst = std::max(c.worst, deviation[k]);
   }
-  return s;
+  return c;
+}
+
+ServoCheck shear_servo(const Recording& shear, double load, double cap) {
+  std::vector<double> deviation;
+  for (double f : shear.values(channel::normal_force)) deviation.push_back(std::abs(f - load) / load);
+  return servo_check(shear.values(channel::inertial_number), std::vector<bool>(deviation.size(), true), deviation, cap);
 }
 
 }  // namespace ballast::dem::scenes

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -36,12 +37,18 @@ RiggedTest rig(const Study& study, Scale scale, const Material& material, const 
 
 // How well a servo held its target. Small specimens give way in avalanches: clumps snap past each
 // other faster than the servo's inertial-number cap lets the plate follow. The force is judged where
-// the specimen is quasi-static (inertial number at most the cap); the other samples are counted.
+// the specimen is quasi-static: the inertial number at most the cap at the sample and at both
+// neighbours (samples lie 2 s of experiment time apart, longer than a collapse, whose onset and end
+// then fall on the samples beside the fast one: measured, F_n 5.4 % low at I = 6.6e-4 just before a
+// sample at 2.7e-3). Samples above the cap are counted.
 struct ServoCheck {
   double worst = 0;                   // largest |F_n - target| / target over quasi-static samples
   std::size_t avalanche_samples = 0;  // samples with an inertial number above the cap
 };
 // The normal force of a shear test against its constant load.
 ServoCheck shear_servo(const Recording& shear, double load, double cap);
+// judged[k]: sample k counts (the others are skipped); deviation[k] its |F_n - target| / target.
+ServoCheck servo_check(const std::vector<double>& inertial, const std::vector<bool>& judged,
+                       const std::vector<double>& deviation, double cap);
 
 }  // namespace ballast::dem::scenes

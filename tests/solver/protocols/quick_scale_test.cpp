@@ -41,7 +41,11 @@ namespace {
 
 constexpr scenes::Scale quick = scenes::Scale::quick;
 constexpr std::array<double, 3> rate_factors{1.0, 0.5, 0.25};  // halvings: 0, 1, 2
-constexpr std::array<std::uint64_t, 6> seeds{1, 2, 3, 4, 5, 6};
+// Specimens: six for compression; ten for shear, where six left phi's bound at 2.99 % (a change
+// per halving of -0.6 +- 1.2 %): too close to the limit for a check whose numbers move with every
+// change of the engine's rounding.
+constexpr std::array<std::uint64_t, 6> compression_seeds{1, 2, 3, 4, 5, 6};
+constexpr std::array<std::uint64_t, 10> shear_seeds{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
 
 Study at_rate(double factor) {
   const Study base = scenes::study(quick);
@@ -78,7 +82,9 @@ Trend trend(const std::vector<std::array<double, rate_factors.size()>>& values, 
   return t;
 }
 
-std::string table(const char* name, const std::vector<std::array<double, rate_factors.size()>>& values) {
+template <std::size_t N>
+std::string table(const char* name, const std::array<std::uint64_t, N>& seeds,
+                  const std::vector<std::array<double, rate_factors.size()>>& values) {
   std::string out = std::string(name) + " at rate x 1, 1/2, 1/4:\n";
   char line[160];
   for (std::size_t s = 0; s < values.size(); ++s) {
@@ -132,19 +138,19 @@ TEST(QuickScale, CompressionHoldsTheLevelsAndHalvingTheRateChangesBLessThan3Perc
   window.force_lo = 0.16 * 15e3;
   window.force_hi = 0.16 * 25e3;
   window.settlement_force = 0.16 * 17.5e3;
-  std::vector<std::array<double, rate_factors.size()>> b(seeds.size()), settlement(seeds.size());
+  std::vector<std::array<double, rate_factors.size()>> b(compression_seeds.size()), settlement(compression_seeds.size());
   for (std::size_t r = 0; r < rate_factors.size(); ++r) {
     const Study study = at_rate(rate_factors[r]);
-    for (std::size_t s = 0; s < seeds.size(); ++s) {
+    for (std::size_t s = 0; s < compression_seeds.size(); ++s) {
       CompressionWatch watch;
-      const Recording rec = run_test(scenes::rig(study, quick, study.material("calcite"), "cdm", seeds[s]),
+      const Recording rec = run_test(scenes::rig(study, quick, study.material("calcite"), "cdm", compression_seeds[s]),
                                      compression_plan(study), watch.control())
                                 .recording;
       const analysis::CompressionMetrics m = analysis::compression_metrics(
           rec.values(channel::normal_force), rec.values(channel::vertical_path), window);
       b[s][r] = m.stiffness;
       settlement[s][r] = m.settlements.empty() ? 0.0 : m.settlements.front();
-      const std::string tag = "_seed" + std::to_string(seeds[s]) + "_rate" + std::to_string(rate_factors[r]);
+      const std::string tag = "_seed" + std::to_string(compression_seeds[s]) + "_rate" + std::to_string(rate_factors[r]);
       std::size_t hold_samples = 0;
       const scenes::ServoCheck servo = watch.judge(rec, study.simulation.servo.max_inertial_number, &hold_samples);
       RecordProperty("B_N_per_m" + tag, std::to_string(b[s][r]));
@@ -156,7 +162,7 @@ TEST(QuickScale, CompressionHoldsTheLevelsAndHalvingTheRateChangesBLessThan3Perc
       EXPECT_LT(servo.avalanche_samples, hold_samples / 10) << tag;
     }
   }
-  std::printf("%s%s", table("B [N/m]", b).c_str(), table("settlement [m]", settlement).c_str());
+  std::printf("%s%s", table("B [N/m]", compression_seeds, b).c_str(), table("settlement [m]", compression_seeds, settlement).c_str());
   const Trend tb = trend(b, true);
   record("B_relative", tb);
   record("settlement_relative", trend(settlement, true));  // recorded, not judged: not one of B, psi, phi
@@ -166,14 +172,14 @@ TEST(QuickScale, CompressionHoldsTheLevelsAndHalvingTheRateChangesBLessThan3Perc
 TEST(QuickScale, ShearHoldsTheLoadAndHalvingTheRateChangesPhiLessThan3PercentAndPsiNotDetectably) {
   const analysis::ShearWindow window{15e-3 / 2.5, 25e-3 / 2.5};
   const double load = 0.16 * 20e3;
-  std::vector<std::array<double, rate_factors.size()>> psi(seeds.size()), phi(seeds.size());
+  std::vector<std::array<double, rate_factors.size()>> psi(shear_seeds.size()), phi(shear_seeds.size());
   for (std::size_t r = 0; r < rate_factors.size(); ++r) {
     const Study study = at_rate(rate_factors[r]);
-    for (std::size_t s = 0; s < seeds.size(); ++s) {
+    for (std::size_t s = 0; s < shear_seeds.size(); ++s) {
       std::size_t escapes = 0;
       RunControl control;
       control.on_sample = [&](const Simulation& sim, const Rig& rig) { escapes += worst_escape(sim, rig).distance > 0; };
-      const Recording rec = run_test(scenes::rig(study, quick, study.material("calcite"), "cdm", seeds[s]),
+      const Recording rec = run_test(scenes::rig(study, quick, study.material("calcite"), "cdm", shear_seeds[s]),
                                      shear_plan(study, load), control)
                                 .recording;
       const auto& path = rec.values(channel::shear_path);
@@ -182,7 +188,7 @@ TEST(QuickScale, ShearHoldsTheLoadAndHalvingTheRateChangesPhiLessThan3PercentAnd
       phi[s][r] = analysis::secant_friction_angle(path, rec.values(channel::shear_force), load, window) * 180 /
                   std::numbers::pi;
       const scenes::ServoCheck servo = scenes::shear_servo(rec, load, study.simulation.servo.max_inertial_number);
-      const std::string tag = "_seed" + std::to_string(seeds[s]) + "_rate" + std::to_string(rate_factors[r]);
+      const std::string tag = "_seed" + std::to_string(shear_seeds[s]) + "_rate" + std::to_string(rate_factors[r]);
       RecordProperty("worst_shear_deviation" + tag, std::to_string(servo.worst));
       RecordProperty("avalanche_samples" + tag, std::to_string(servo.avalanche_samples));
       EXPECT_EQ(escapes, 0u) << tag;
@@ -190,7 +196,7 @@ TEST(QuickScale, ShearHoldsTheLoadAndHalvingTheRateChangesPhiLessThan3PercentAnd
       EXPECT_LT(servo.avalanche_samples, rec.length() / 10) << tag;
     }
   }
-  std::printf("%s%s", table("psi [deg]", psi).c_str(), table("phi [deg]", phi).c_str());
+  std::printf("%s%s", table("psi [deg]", shear_seeds, psi).c_str(), table("phi [deg]", shear_seeds, phi).c_str());
   const Trend tpsi = trend(psi, false), tphi = trend(phi, true);
   record("psi_deg", tpsi);
   record("phi_relative", tphi);

@@ -10,11 +10,14 @@
 // the configured rate and at 1/2 and 1/4 of it (loading_rate_scale and the servo's inertial-number
 // cap), and the change per halving is the least-squares slope of each specimen's values over the
 // number of halvings, averaged over the specimens, with its standard error. B and phi pass when the
-// change per halving plus two standard errors stays under 3 % (measured: B +0.4 +- 0.9 %, phi
-// -0.1 +- 0.9 %). psi lies between -9 and +4 deg in this box and its change per halving has a
-// standard error of about 1 deg, so 3 % of the paper's psi (19.5 deg at 20 kN, Table 3: 0.6 deg)
-// cannot be resolved here; psi passes when its change per halving exceeds that 0.6 deg by less
-// than two standard errors (measured: -0.1 +- 1.1 deg), and a real trend of a few degrees fails.
+// change per halving plus two standard errors stays under 3 % (measured: B +0.38 +- 0.92 % on six
+// specimens, phi -0.37 +- 0.80 % on ten). psi lies between -18 and +6 deg in this box and its change
+// per halving has a standard error of about 0.8 deg, so 3 % of the paper's psi (19.5 deg at 20 kN,
+// Table 3: 0.6 deg) cannot be resolved here; psi passes when its change per halving exceeds that
+// 0.6 deg by less than two standard errors (measured: -0.98 +- 0.78 deg), and a real trend of a
+// few degrees fails. Measured on ten specimens, one sample of specimen 8 at the configured rate
+// misses the servo's 2 % (2.01 %): a collapse between two samples whose inertial numbers stayed
+// under the cap (issue 8's note).
 // Twice the configured rate is outside the check: there B fell by 5 % (ensemble mean, one specimen
 // by 41 %), so the configured rate sits near the end of the quasi-static range, not deep inside it.
 //

@@ -161,8 +161,8 @@ double largest_group_displacement(std::span<const WallGroup> groups, const Neigh
 }
 
 void mark_contacts(PairList& spheres) {
-  // Measured on the benchmark packing (bench/solver/dem-bench): a touching pair costs about
-  // touching_cost times a listed pair that does not touch.
+  // On dem-bench's packing, weights 4 and 8 for a touching pair timed alike (1.06 x the equal-count
+  // split on 2 threads, within the machine's noise of each other); 6 lies between.
   constexpr std::uint32_t listed_cost = 1, touching_cost = 6;
   spheres.touching.resize(spheres.size());
   spheres.cost.resize(spheres.size() + 1);

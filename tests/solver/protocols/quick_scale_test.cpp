@@ -129,10 +129,9 @@ struct CompressionWatch {
   // As in shear (scenes::servo_check): a specimen this small gives way in avalanches during holds,
   // and the servo then follows at up to max_speed. The 1 % holds where the specimen is quasi-static.
   scenes::ServoCheck judge(const Recording& rec, double cap, std::size_t* hold_samples) const {
-    std::vector<bool> in_hold;
-    for (double d : hold_deviation) in_hold.push_back(d >= 0);
-    *hold_samples = static_cast<std::size_t>(std::count(in_hold.begin(), in_hold.end(), true));
-    return scenes::servo_check(rec.values(channel::inertial_number), in_hold, hold_deviation, cap);
+    *hold_samples = static_cast<std::size_t>(
+        std::count_if(hold_deviation.begin(), hold_deviation.end(), [](double d) { return d >= 0; }));
+    return scenes::servo_check(rec.values(channel::inertial_number), hold_deviation, cap);
   }
 };
 

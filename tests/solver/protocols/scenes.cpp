@@ -99,12 +99,11 @@ RiggedTest rig(const Study& study, Scale scale, const Material& material, const 
   return rig_test(specimen(scale, seed), rig_setup(study, material, law));
 }
 
-ServoCheck servo_check(const std::vector<double>& inertial, const std::vector<bool>& judged,
-                       const std::vector<double>& deviation, double cap) {
+ServoCheck servo_check(const std::vector<double>& inertial, const std::vector<double>& deviation, double cap) {
   ServoCheck c;
-  const std::size_t n = std::min({inertial.size(), judged.size(), deviation.size()});
+  const std::size_t n = std::min(inertial.size(), deviation.size());
   for (std::size_t k = 0; k < n; ++k) {
-    if (!judged[k]) continue;
+    if (deviation[k] < 0) continue;
     if (inertial[k] > cap) {
       ++c.avalanche_samples;
       continue;
@@ -118,7 +117,7 @@ ServoCheck servo_check(const std::vector<double>& inertial, const std::vector<bo
 ServoCheck shear_servo(const Recording& shear, double load, double cap) {
   std::vector<double> deviation;
   for (double f : shear.values(channel::normal_force)) deviation.push_back(std::abs(f - load) / load);
-  return servo_check(shear.values(channel::inertial_number), std::vector<bool>(deviation.size(), true), deviation, cap);
+  return servo_check(shear.values(channel::inertial_number), deviation, cap);
 }
 
 }  // namespace ballast::dem::scenes

@@ -47,8 +47,7 @@ struct ServoCheck {
 };
 // The normal force of a shear test against its constant load.
 ServoCheck shear_servo(const Recording& shear, double load, double cap);
-// judged[k]: sample k counts (the others are skipped); deviation[k] its |F_n - target| / target.
-ServoCheck servo_check(const std::vector<double>& inertial, const std::vector<bool>& judged,
-                       const std::vector<double>& deviation, double cap);
+// deviation[k]: sample k's |F_n - target| / target, negative where the sample is not judged.
+ServoCheck servo_check(const std::vector<double>& inertial, const std::vector<double>& deviation, double cap);
 
 }  // namespace ballast::dem::scenes

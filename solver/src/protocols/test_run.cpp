@@ -45,6 +45,7 @@ class TestRun {
   TestRun(Simulation sim, const Rig& rig, const TestPlan& plan, const RunState& state, std::optional<Recorder> recorder)
       : sim_(std::move(sim)), rig_(rig), plan_(plan), state_(state), recorder_(std::move(recorder)) {
     sample_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(plan_.sample_interval / sim_.time_step())));
+    watch_every_ = std::max<std::uint64_t>(1, sample_every_ / inertial_windows_per_sample);
     const SpecimenScale scale{rig_.plate_area(), rig_.plate_start, rig_.particle_size, rig_.particle_density};
     servo_ = std::make_shared<ForceServo>(-Vec3::UnitZ(), std::make_shared<LoadProgramme>(plan_.plate), plan_.servo, scale);
     sim_.set_driver(rig_.plate, servo_);
@@ -70,7 +71,12 @@ class TestRun {
       if (done()) break;
       sim_.step();
       const std::uint64_t step = sim_.step_count();
-      if (state_.recording && (step - state_.record_from) % sample_every_ == 0) sample(control);
+      if (state_.recording) {
+        if ((step - state_.record_from) % sample_every_ == 0)
+          sample(control);
+        else if ((step - state_.record_from) % watch_every_ == 0)
+          recorder_->watch(sim_, rig_);
+      }
       if (plan_.shear && !state_.shearing && servo_->programme().finished()) start_shearing();
       if (!control.checkpoint.empty() && control.checkpoint_every > 0 && step % control.checkpoint_every == 0)
         save(control.checkpoint);
@@ -151,7 +157,7 @@ class TestRun {
   TestPlan plan_;
   RunState state_;
   std::optional<Recorder> recorder_;
-  std::uint64_t sample_every_ = 1;
+  std::uint64_t sample_every_ = 1, watch_every_ = 1;
   std::shared_ptr<ForceServo> servo_;
 };
 

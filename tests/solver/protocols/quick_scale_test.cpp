@@ -15,9 +15,10 @@
 // per halving has a standard error of about 0.8 deg, so 3 % of the paper's psi (19.5 deg at 20 kN,
 // Table 3: 0.6 deg) cannot be resolved here; psi passes when its change per halving exceeds that
 // 0.6 deg by less than two standard errors (measured: -0.98 +- 0.78 deg), and a real trend of a
-// few degrees fails. Measured on ten specimens, one sample of specimen 8 at the configured rate
-// misses the servo's 2 % (2.01 %): a collapse between two samples whose inertial numbers stayed
-// under the cap (issue 8's note).
+// few degrees fails. The servo is judged on quasi-static samples (scenes::servo_check); the
+// inertial number it reads is the peak within each interval since, on specimen 8 at the configured
+// rate, a collapse of 0.6 ms left one sample 2.01 % off the load while the interval's mean speed
+// gave I = 6.6e-4 (its peak: 1.29e-3).
 // Twice the configured rate is outside the check: there B fell by 5 % (ensemble mean, one specimen
 // by 41 %), so the configured rate sits near the end of the quasi-static range, not deep inside it.
 //

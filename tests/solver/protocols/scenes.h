@@ -35,12 +35,12 @@ std::filesystem::path config_file(Scale scale, const nlohmann::json& patch = nlo
 RiggedTest rig(const Study& study, Scale scale, const Material& material, const std::string& law,
                std::uint64_t seed = 1);
 
-// How well a servo held its target. Small specimens give way in avalanches: clumps snap past each
-// other faster than the servo's inertial-number cap lets the plate follow. The force is judged where
-// the specimen is quasi-static: the inertial number at most the cap at the sample and at both
-// neighbours (samples lie 2 s of experiment time apart, longer than a collapse, whose onset and end
-// then fall on the samples beside the fast one: measured, F_n 5.4 % low at I = 6.6e-4 just before a
-// sample at 2.7e-3). Samples above the cap are counted.
+// How well a servo held its target. Small specimens give way in avalanches: the clumps under the
+// plate snap past each other and the force drops until they jam again, whatever the plate does. The
+// force is judged where the specimen is quasi-static: the recorded inertial number (the peak over
+// tenths of the sample interval, recorder.h) at most the cap at the sample and at both neighbours
+// (a collapse's onset falls on the sample before the fast one: measured, F_n 5.4 % low at I = 6.6e-4
+// just before a sample at 2.7e-3). Samples above the cap are counted.
 struct ServoCheck {
   double worst = 0;                   // largest |F_n - target| / target over quasi-static samples
   std::size_t avalanche_samples = 0;  // samples with an inertial number above the cap

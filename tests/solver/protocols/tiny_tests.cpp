@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ballast/dem/control/force_servo.h"
+#include "ballast/dem/protocols/inertial_number.h"
 #include "ballast/dem/protocols/test_run.h"
 #include "scenes.h"
 
@@ -105,6 +106,42 @@ TEST(TinyShear, HoldsTheNormalLoadWhileShearingKeepsTheSpheresInAndRecordsTheSch
   ASSERT_FALSE(resisting.empty());
   std::nth_element(resisting.begin(), resisting.begin() + resisting.size() / 2, resisting.end());
   EXPECT_GT(resisting[resisting.size() / 2], 0.2 * load);
+}
+
+// The recorded inertial number is the peak over windows of a tenth of the sample interval
+// (recorder.h), so it is at least the one from the interval's mean speed, which hides a collapse
+// shorter than the interval. Both are computed here at the sample's pressure and height from the
+// recorded channels; the recorded one uses each window's own, which moves little in a 2 s interval
+// of experiment time (hence 0.9). Measured when written: the peak up to 2.01 times the mean (with
+// the peak taken over the whole interval, as before, the ratio is 1); no sample above the cap.
+TEST(TinyShear, RecordsThePeakInertialNumberOfTheSampleInterval) {
+  const Study study = scenes::study(scenes::Scale::tiny);
+  RiggedTest test = scenes::rig(study, scenes::Scale::tiny, study.material("calcite"), "cdm");
+  const Rig rig = test.rig;
+  const double load = 0.8e3;
+  const Recording rec = run_test(std::move(test), shear_plan(study, load), {}).recording;
+  const auto& t = rec.values(channel::time);
+  const auto& down = rec.values(channel::vertical_path);
+  const auto& along = rec.values(channel::shear_path);
+  const auto& force = rec.values(channel::normal_force);
+  const auto& porosity = rec.values(channel::porosity);
+  const auto& recorded = rec.values(channel::inertial_number);
+  double largest_ratio = 0;
+  std::size_t mean_above_cap = 0, peak_above_cap = 0;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const double speed = std::hypot(down[k] - down[k - 1], along[k] - along[k - 1]) / (t[k] - t[k - 1]);
+    const double height = rig.solid_volume / (rig.plate_area() * (1 - porosity[k]));
+    const double mean = inertial_number(speed, height, rig.particle_size, force[k] / rig.plate_area(), rig.particle_density);
+    ASSERT_GE(recorded[k], 0.9 * mean) << "sample " << k;
+    if (mean > 0) largest_ratio = std::max(largest_ratio, recorded[k] / mean);
+    mean_above_cap += mean > study.simulation.servo.max_inertial_number;
+    peak_above_cap += recorded[k] > study.simulation.servo.max_inertial_number;
+  }
+  RecordProperty("largest_peak_over_mean", std::to_string(largest_ratio));
+  RecordProperty("samples_mean_above_cap", std::to_string(mean_above_cap));
+  RecordProperty("samples_peak_above_cap", std::to_string(peak_above_cap));
+  EXPECT_GT(largest_ratio, 1.5);
+  EXPECT_GE(peak_above_cap, mean_above_cap);
 }
 
 }  // namespace

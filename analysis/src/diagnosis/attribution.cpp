@@ -18,46 +18,14 @@ double mean_of(const FeatureTable& t, const std::string& key, bool* found) {
   return sum / static_cast<double>(it->second.size());
 }
 
-}  // namespace
-
-Signature signature(const std::string& mechanism, std::size_t parameters, const std::vector<Residual>& residuals,
-                    const FeatureTable& base, const FeatureTable& switched_on) {
-  Signature s{mechanism, parameters, {}};
-  for (const Residual& r : residuals) {
-    bool in_base = false, in_on = false;
-    const double off = mean_of(base, r.key, &in_base), on = mean_of(switched_on, r.key, &in_on);
-    s.change.push_back(in_base && in_on ? (on - off) / r.standard_error : 0.0);
-  }
-  return s;
+// BIC: the chi-square left plus k ln N for k parameters and N features.
+double criterion_of(double chi2, std::size_t parameters, std::size_t features) {
+  return chi2 + static_cast<double>(parameters) * std::log(static_cast<double>(features));
 }
 
-Ranking rank(const std::vector<Residual>& residuals, const std::vector<Signature>& signatures,
-             const RankSettings& settings) {
-  if (residuals.empty()) throw AnalysisError("rank: no residual features (too few repeats on a side?)");
-  Ranking out;
-  out.null_chi2 = chi_square(residuals);
-  const double n = static_cast<double>(residuals.size());
-  for (const Signature& s : signatures) {
-    if (s.change.size() != residuals.size())
-      throw AnalysisError("rank: the signature of '" + s.mechanism + "' has " + std::to_string(s.change.size()) +
-                          " features, the residual " + std::to_string(residuals.size()));
-    double td = 0, dd = 0;
-    for (std::size_t i = 0; i < residuals.size(); ++i) {
-      td += residuals[i].t * s.change[i];
-      dd += s.change[i] * s.change[i];
-    }
-    Candidate c;
-    c.mechanism = s.mechanism;
-    c.parameters = s.parameters;
-    c.amplitude = dd > 0 ? std::max(0.0, td / dd) : 0.0;
-    for (std::size_t i = 0; i < residuals.size(); ++i) {
-      const double left = residuals[i].t - c.amplitude * s.change[i];
-      c.chi2 += left * left;
-    }
-    c.explained = out.null_chi2 > 0 ? 1.0 - c.chi2 / out.null_chi2 : 0.0;
-    c.criterion = c.chi2 + static_cast<double>(c.parameters) * std::log(n);
-    out.candidates.push_back(c);
-  }
+// Sorts the candidates by criterion and says whether the best one is a finding.
+void decide(const std::vector<Residual>& residuals, const RankSettings& settings, Ranking& out) {
+  out.finding = false;
   std::stable_sort(out.candidates.begin(), out.candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.criterion < b.criterion; });
   const auto worst = std::max_element(residuals.begin(), residuals.end(),
@@ -78,7 +46,59 @@ Ranking rank(const std::vector<Residual>& residuals, const std::vector<Signature
         << out.null_chi2 - out.candidates.front().criterion << " on the criterion";
   }
   out.reason = why.str();
+}
+
+}  // namespace
+
+Signature signature(const std::string& mechanism, std::size_t parameters, const std::vector<Residual>& residuals,
+                    const FeatureTable& base, const FeatureTable& switched_on) {
+  Signature s{mechanism, parameters, {}};
+  for (const Residual& r : residuals) {
+    bool in_base = false, in_on = false;
+    const double off = mean_of(base, r.key, &in_base), on = mean_of(switched_on, r.key, &in_on);
+    s.change.push_back(in_base && in_on ? (on - off) / r.standard_error : 0.0);
+  }
+  return s;
+}
+
+Ranking rank(const std::vector<Residual>& residuals, const std::vector<Signature>& signatures,
+             const RankSettings& settings) {
+  if (residuals.empty()) throw AnalysisError("rank: no residual features (too few repeats on a side?)");
+  Ranking out;
+  out.null_chi2 = chi_square(residuals);
+  for (const Signature& s : signatures) {
+    if (s.change.size() != residuals.size())
+      throw AnalysisError("rank: the signature of '" + s.mechanism + "' has " + std::to_string(s.change.size()) +
+                          " features, the residual " + std::to_string(residuals.size()));
+    double td = 0, dd = 0;
+    for (std::size_t i = 0; i < residuals.size(); ++i) {
+      td += residuals[i].t * s.change[i];
+      dd += s.change[i] * s.change[i];
+    }
+    Candidate c;
+    c.mechanism = s.mechanism;
+    c.parameters = s.parameters;
+    c.amplitude = dd > 0 ? std::max(0.0, td / dd) : 0.0;
+    for (std::size_t i = 0; i < residuals.size(); ++i) {
+      const double left = residuals[i].t - c.amplitude * s.change[i];
+      c.chi2 += left * left;
+    }
+    c.explained = out.null_chi2 > 0 ? 1.0 - c.chi2 / out.null_chi2 : 0.0;
+    c.criterion = criterion_of(c.chi2, c.parameters, residuals.size());
+    out.candidates.push_back(c);
+  }
+  decide(residuals, settings, out);
   return out;
+}
+
+void take_refitted(Ranking& ranking, std::size_t k, double chi2, const std::vector<Residual>& residuals,
+                   const RankSettings& settings) {
+  Candidate& c = ranking.candidates.at(k);
+  c.chi2 = chi2;
+  c.explained = ranking.null_chi2 > 0 ? 1.0 - chi2 / ranking.null_chi2 : 0.0;
+  c.criterion = criterion_of(chi2, c.parameters, residuals.size());
+  c.refitted = true;
+  decide(residuals, settings, ranking);
 }
 
 }  // namespace ballast::analysis::diagnosis

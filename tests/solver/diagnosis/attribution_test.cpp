@@ -53,5 +53,30 @@ TEST(DiagnosisAttribution, NoFindingInsideTheScatterOrAgainstTheSignature) {
   EXPECT_DOUBLE_EQ(r.candidates.front().amplitude, 0.0);
 }
 
+TEST(DiagnosisAttribution, ARefittedChiSquareReordersTheCandidatesAndDecidesTheFinding) {
+  // t = 4 x (1, 1, 1, 1): "a" has the shape (chi-square 0), "b" half of it (32 left), so on
+  // signatures a ranks first; the null's chi-square is 64.
+  const std::vector<Residual> res = with_t({4, 4, 4, 4});
+  Ranking r = rank(res, {{"a", 1, {1, 1, 1, 1}}, {"b", 1, {1, 1, 0, 0}}});
+  ASSERT_EQ(r.candidates.front().mechanism, "a");
+  ASSERT_TRUE(r.finding);
+  // a's refitted simulations leave 20: still first (b: 32 on its signature).
+  take_refitted(r, 0, 20, res);
+  EXPECT_EQ(r.candidates.front().mechanism, "a");
+  EXPECT_NEAR(r.candidates.front().criterion, 20 + std::log(4.0), 1e-12);
+  EXPECT_NEAR(r.candidates.front().explained, 1 - 20.0 / 64, 1e-12);
+  // b's leave 0.5: b first, a finding by 64 - (0.5 + ln 4).
+  take_refitted(r, 1, 0.5, res);
+  EXPECT_EQ(r.candidates.front().mechanism, "b");
+  EXPECT_TRUE(r.candidates.front().refitted);
+  EXPECT_TRUE(r.finding) << r.reason;
+  // Refits that leave nearly the null's chi-square are no finding.
+  take_refitted(r, 0, 62, res);  // b
+  EXPECT_EQ(r.candidates.front().mechanism, "a");
+  EXPECT_TRUE(r.finding);
+  take_refitted(r, 0, 62, res);  // a
+  EXPECT_FALSE(r.finding) << r.reason;
+}
+
 }  // namespace
 }  // namespace ballast::analysis::diagnosis

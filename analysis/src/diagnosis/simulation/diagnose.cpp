@@ -73,6 +73,13 @@ nlohmann::json residuals_json(const std::vector<Residual>& rs) {
   return a;
 }
 
+nlohmann::json refit_json(const Refit& r) {
+  nlohmann::json values;
+  for (std::size_t k = 0; k < r.names.size(); ++k) values[r.names[k]] = r.values[k];
+  return {{"mechanism", r.mechanism}, {"values", values},           {"chi2_before", r.chi2_before},
+          {"chi2_after", r.chi2_after}, {"evaluations", r.evaluations}, {"converged", r.converged}};
+}
+
 // The step a mechanism's signature is taken at: its typical values, or those of `steps`.
 std::vector<double> step_values(const dem::Mechanism& m, const dem::ModelVariant& base, const nlohmann::json& steps) {
   std::vector<double> values = dem::typical_values(m, base);
@@ -83,6 +90,56 @@ std::vector<double> step_values(const dem::Mechanism& m, const dem::ModelVariant
     if (given.contains(params[k].name))
       values[k] = dem::parse_parameter(given.at(params[k].name), params[k].dimension, "steps." + m.name() + "." + params[k].name);
   return values;
+}
+
+// Nelder-Mead on the logarithm of the mechanism's main parameter, the others at their steps, from
+// the best of a scan around where the ranking's amplitude puts it; the objective is the chi-square
+// on the residuals' keys.
+std::pair<Refit, dem::ModelVariant> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
+                                                    const dem::Mechanism& m, double amplitude,
+                                                    const FeatureTable& measured, const std::vector<Residual>& before,
+                                                    const std::vector<TestRequest>& tests,
+                                                    const FeatureSettings& features, const DiagnosisSettings& settings) {
+  const std::vector<dem::MechanismParameter> params = m.parameters(base);
+  const std::vector<double> values = step_values(m, base, settings.steps);
+  const dem::MechanismParameter& main = params.front();
+  auto variant_at = [&](double log_value) {
+    std::vector<double> v = values;
+    v[0] = std::clamp(std::exp(log_value), std::max(main.lo, 1e-300), main.hi);
+    dem::ModelVariant on = base;
+    m.apply(on, v);
+    return std::pair{on, v};
+  };
+  auto objective = [&](const std::vector<double>& x) {
+    const FeatureTable f = feature_table(simulate(runner, variant_at(x[0]).first, tests, settings.seeds), features);
+    return chi_square(on_keys(before, residuals(measured, f, settings.residuals)));
+  };
+  // The amplitude's guess can be far off (the signature is linear in the strength, the effect need
+  // not be), so doublings on both sides of it are tried first and the simplex starts at the best.
+  const double guess = std::log(values[0]) + std::log(std::clamp(amplitude, 0.05, 20.0)) / main.strength_exponent;
+  double start = guess, start_value = objective({guess});
+  int scanned = 1;
+  for (int j = -settings.refit_scan_doublings; j <= settings.refit_scan_doublings; ++j) {
+    const double x = std::clamp(guess + j * std::log(2.0), std::log(std::max(main.lo, 1e-300)), std::log(main.hi));
+    if (j == 0 || x == start) continue;
+    const double v = objective({x});
+    ++scanned;
+    if (v < start_value) {
+      start = x;
+      start_value = v;
+    }
+  }
+  const Minimum min = nelder_mead(objective, {start}, {std::log(1.5)}, settings.refit);
+  auto [fitted, fitted_values] = variant_at(min.x[0]);
+  Refit r;
+  r.mechanism = m.name();
+  for (const auto& p : params) r.names.push_back(p.name);
+  r.values = fitted_values;
+  r.chi2_before = chi_square(before);
+  r.chi2_after = min.value;
+  r.evaluations = scanned + min.evaluations;
+  r.converged = min.converged;
+  return {r, fitted};
 }
 
 }  // namespace
@@ -158,43 +215,35 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
     signatures.push_back(signature(m->name(), m->parameters(base).size(), d.residuals, base_features, f));
   }
   d.ranking = rank(d.residuals, signatures, settings.rank);
-  d.words = in_words(d.residuals, d.ranking, 6, settings.rank.t_threshold);
 
-  if (d.ranking.finding && settings.refit_enabled) {
-    const Candidate& best = d.ranking.candidates.front();
-    const dem::Mechanism& m = dem::find_mechanism(best.mechanism);
-    const std::vector<dem::MechanismParameter> params = m.parameters(base);
-    std::vector<double> values = step_values(m, base, settings.steps);
-    const dem::MechanismParameter& main = params.front();
-    auto variant_at = [&](double log_value) {
-      std::vector<double> v = values;
-      v[0] = std::clamp(std::exp(log_value), std::max(main.lo, 1e-300), main.hi);
-      dem::ModelVariant on = base;
-      m.apply(on, v);
-      return std::pair{on, v};
-    };
-    auto objective = [&](const std::vector<double>& x) {
-      const FeatureTable f = feature_table(simulate(runner, variant_at(x[0]).first, tests, settings.seeds), features);
-      return chi_square(on_keys(d.residuals, residuals(measured, f, settings.residuals)));
-    };
-    const double amplitude = std::clamp(best.amplitude, 0.05, 20.0);
-    const double start = std::log(values[0]) + std::log(amplitude) / main.strength_exponent;
-    const Minimum min = nelder_mead(objective, {start}, {std::log(1.5)}, settings.refit);
-    const auto [fitted, fitted_values] = variant_at(min.x[0]);
-    Refit r;
-    r.mechanism = m.name();
-    for (const auto& p : params) r.names.push_back(p.name);
-    r.values = fitted_values;
-    r.chi2_before = chi_square(d.residuals);
-    r.chi2_after = min.value;
-    r.evaluations = min.evaluations;
-    r.converged = min.converged;
-    d.refit = r;
-    d.fitted = fitted;
-    const std::vector<Recording> after = simulate(runner, fitted, tests, settings.seeds);
-    d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, features), settings.residuals));
-    d.errors_after = curve_errors(recordings, after);
+  const bool mismatch = std::any_of(d.residuals.begin(), d.residuals.end(),
+                                    [&](const Residual& r) { return std::abs(r.t) > settings.rank.t_threshold; });
+  if (mismatch && settings.refit_enabled) {
+    std::vector<std::string> first;
+    for (std::size_t k = 0; k < std::min(settings.refit_candidates, d.ranking.candidates.size()); ++k)
+      if (d.ranking.candidates[k].amplitude > 0) first.push_back(d.ranking.candidates[k].mechanism);
+    std::map<std::string, std::pair<Refit, dem::ModelVariant>> refits;
+    for (const std::string& name : first) {
+      const auto k = static_cast<std::size_t>(
+          std::find_if(d.ranking.candidates.begin(), d.ranking.candidates.end(),
+                       [&](const Candidate& c) { return c.mechanism == name; }) -
+          d.ranking.candidates.begin());
+      refits[name] = refit_mechanism(runner, base, dem::find_mechanism(name), d.ranking.candidates[k].amplitude,
+                                     measured, d.residuals, tests, features, settings);
+      take_refitted(d.ranking, k, refits[name].first.chi2_after, d.residuals, settings.rank);
+    }
+    if (d.ranking.finding && refits.count(d.ranking.candidates.front().mechanism)) {
+      const auto& [r, fitted] = refits.at(d.ranking.candidates.front().mechanism);
+      d.refit = r;
+      d.fitted = fitted;
+      for (const auto& [name, other] : refits)
+        if (name != r.mechanism) d.alternatives.push_back(other.first);
+      const std::vector<Recording> after = simulate(runner, fitted, tests, settings.seeds);
+      d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, features), settings.residuals));
+      d.errors_after = curve_errors(recordings, after);
+    }
   }
+  d.words = in_words(d.residuals, d.ranking, 6, settings.rank.t_threshold);
   d.simulations = runner.simulations();
   d.cache_hits = runner.cache_hits();
   return d;
@@ -213,16 +262,15 @@ nlohmann::json Diagnosis::to_json() const {
                             {"amplitude", c.amplitude},
                             {"explained", c.explained},
                             {"chi2", c.chi2},
-                            {"criterion", c.criterion}});
+                            {"criterion", c.criterion},
+                            {"refitted", c.refitted}});
   j["words"] = words;
   j["errors_before"] = errors_before.to_json();
   if (refit) {
-    nlohmann::json values;
-    for (std::size_t k = 0; k < refit->names.size(); ++k) values[refit->names[k]] = refit->values[k];
-    j["refit"] = {{"mechanism", refit->mechanism}, {"values", values},           {"chi2_before", refit->chi2_before},
-                  {"chi2_after", refit->chi2_after}, {"evaluations", refit->evaluations}, {"converged", refit->converged}};
+    j["refit"] = refit_json(*refit);
     j["residuals_after"] = residuals_json(residuals_after);
   }
+  for (const Refit& r : alternatives) j["alternatives"].push_back(refit_json(r));
   if (errors_after) j["errors_after"] = errors_after->to_json();
   j["fitted_variant"] = fitted.to_json();
   j["simulations"] = simulations;
@@ -236,7 +284,8 @@ std::string Diagnosis::markdown() const {
   md << "## Discrepancy diagnosis\n\n" << words << "\n";
   md << "| candidate | parameters | explains | criterion (null " << ranking.null_chi2 << ") |\n|---|---|---|---|\n";
   for (const Candidate& c : ranking.candidates)
-    md << "| " << c.mechanism << " | " << c.parameters << " | " << 100 * c.explained << " % | " << c.criterion << " |\n";
+    md << "| " << c.mechanism << (c.refitted ? " (refitted)" : "") << " | " << c.parameters << " | "
+       << 100 * c.explained << " % | " << c.criterion << " |\n";
   md << "\n| Eq. 1 error | before | after |\n|---|---|---|\n";
   auto row = [&](const std::string& what, double before, std::optional<double> after) {
     md << "| " << what << " | " << before << " | ";
@@ -253,12 +302,14 @@ std::string Diagnosis::markdown() const {
   for (const auto& [load, e] : errors_before.shear_force)
     row("shear force at " + std::to_string(load / 1e3) + " kN", e,
         errors_after ? std::optional<double>{errors_after->shear_force.at(load)} : std::nullopt);
-  if (refit) {
-    md << "\nRefit of " << refit->mechanism << ":";
-    for (std::size_t k = 0; k < refit->names.size(); ++k) md << " " << refit->names[k] << " = " << refit->values[k];
-    md << " (SI); chi-square " << refit->chi2_before << " -> " << refit->chi2_after << " in " << refit->evaluations
+  auto refit_line = [&](const char* what, const Refit& r) {
+    md << "\n" << what << " " << r.mechanism << ":";
+    for (std::size_t k = 0; k < r.names.size(); ++k) md << " " << r.names[k] << " = " << r.values[k];
+    md << " (SI); chi-square " << r.chi2_before << " -> " << r.chi2_after << " in " << r.evaluations
        << " evaluations.\n";
-  }
+  };
+  if (refit) refit_line("Refit of", *refit);
+  for (const Refit& r : alternatives) refit_line("Also refitted, ranked lower:", r);
   return md.str();
 }
 

@@ -33,6 +33,7 @@ struct Candidate {
   double chi2 = 0;        // left after the fit
   double explained = 0;   // 1 - chi2 / null chi2
   double criterion = 0;
+  bool refitted = false;  // chi2 from simulations at refitted parameters, not from amplitude x signature
 };
 
 struct RankSettings {
@@ -49,5 +50,9 @@ struct Ranking {
 
 Ranking rank(const std::vector<Residual>& residuals, const std::vector<Signature>& signatures,
              const RankSettings& settings = {});
+
+// Takes chi2 for candidate k from simulations at its refitted parameters, then sorts and decides again.
+void take_refitted(Ranking& ranking, std::size_t k, double chi2, const std::vector<Residual>& residuals,
+                   const RankSettings& settings = {});
 
 }  // namespace ballast::analysis::diagnosis

@@ -5,9 +5,15 @@
 //   2. simulate each candidate mechanism switched on at its typical parameters on the same seeds
 //      (common specimens, so the signature is the mechanism's and not the specimens'), and rank
 //      (attribution.h);
-//   3. if there is a finding, refit the best mechanism's main parameter (Nelder-Mead in its
-//      logarithm, from the amplitude the ranking fitted), stopping when the simplex's chi-squares
-//      agree within the scatter (1) and its vertices within 10 % of the parameter;
+//   3. if some feature lies outside the scatter, refit the main parameter of the ranking's first
+//      candidates (Nelder-Mead in its logarithm, from the best of doublings around the value the
+//      ranking's amplitude gives: measured, a refit from that guess alone ended 5.6 times off for
+//      creep), stopping when the simplex's chi-squares agree within the scatter (1) and its vertices
+//      within 10 % of the parameter, and rank them again on the chi-square their refitted
+//      simulations leave: a signature is linear in the mechanism's strength, its effect need not be
+//      (measured on the tiny box: contact creep at 4 times its typical strength turned the unloading
+//      slope negative, which its typical step did not show, and frame compliance ranked first on
+//      the signatures alone);
 //   4. the paper's Eq. 1 errors of the medians before and after.
 // The recordings' metadata are not read beyond test kind, ballast and normal load; the features'
 // windows come from the runner's study (feature_settings).
@@ -35,6 +41,8 @@ struct DiagnosisSettings {
   // A chi-square of 1 (the scatter) and a tenth of the main parameter's logarithm (10 %).
   MinimiseSettings refit{1.0, 0.1, 10};
   bool refit_enabled = true;
+  std::size_t refit_candidates = 2;  // the ranking's first ones, refitted and ranked again
+  int refit_scan_doublings = 4;      // the refit first tries the amplitude's guess x 2^(-4 ... 4)
 };
 
 // The paper's Eq. 1 between the medians of recordings and simulations.
@@ -59,7 +67,8 @@ struct Diagnosis {
   Ranking ranking;
   std::string words;
   CurveErrors errors_before;
-  std::optional<Refit> refit;
+  std::optional<Refit> refit;       // of the finding
+  std::vector<Refit> alternatives;  // the other candidates refitted
   std::vector<Residual> residuals_after;
   std::optional<CurveErrors> errors_after;
   dem::ModelVariant fitted;  // the base, with the refitted mechanism switched on if any

@@ -219,17 +219,17 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
   const bool mismatch = std::any_of(d.residuals.begin(), d.residuals.end(),
                                     [&](const Residual& r) { return std::abs(r.t) > settings.rank.t_threshold; });
   if (mismatch && settings.refit_enabled) {
-    std::vector<std::string> first;
-    for (std::size_t k = 0; k < std::min(settings.refit_candidates, d.ranking.candidates.size()); ++k)
-      if (d.ranking.candidates[k].amplitude > 0) first.push_back(d.ranking.candidates[k].mechanism);
+    // The best-ranked candidate not yet refitted is refitted while fewer than refit_candidates
+    // have been, and after that while it leads: the finding is always a refitted candidate.
     std::map<std::string, std::pair<Refit, dem::ModelVariant>> refits;
-    for (const std::string& name : first) {
-      const auto k = static_cast<std::size_t>(
-          std::find_if(d.ranking.candidates.begin(), d.ranking.candidates.end(),
-                       [&](const Candidate& c) { return c.mechanism == name; }) -
-          d.ranking.candidates.begin());
-      refits[name] = refit_mechanism(runner, base, dem::find_mechanism(name), d.ranking.candidates[k].amplitude,
-                                     measured, d.residuals, tests, features, settings);
+    while (true) {
+      const auto& cs = d.ranking.candidates;
+      const auto next = std::find_if(cs.begin(), cs.end(), [](const Candidate& c) { return !c.refitted && c.amplitude > 0; });
+      if (next == cs.end() || (refits.size() >= settings.refit_candidates && next != cs.begin())) break;
+      const auto k = static_cast<std::size_t>(next - cs.begin());
+      const std::string name = next->mechanism;
+      refits[name] = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, measured, d.residuals,
+                                     tests, features, settings);
       take_refitted(d.ranking, k, refits[name].first.chi2_after, d.residuals, settings.rank);
     }
     if (d.ranking.finding && refits.count(d.ranking.candidates.front().mechanism)) {

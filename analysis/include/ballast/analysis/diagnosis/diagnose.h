@@ -41,7 +41,7 @@ struct DiagnosisSettings {
   // A chi-square of 1 (the scatter) and a tenth of the main parameter's logarithm (10 %).
   MinimiseSettings refit{1.0, 0.1, 10};
   bool refit_enabled = true;
-  std::size_t refit_candidates = 2;  // the ranking's first ones, refitted and ranked again
+  std::size_t refit_candidates = 2;  // refitted and ranked again at least (and the leader always)
   int refit_scan_doublings = 4;      // the refit first tries the amplitude's guess x 2^(-4 ... 4)
 };
 

@@ -39,8 +39,9 @@ RiggedTest rig(const Study& study, Scale scale, const Material& material, const 
 // plate snap past each other and the force drops until they jam again, whatever the plate does. The
 // force is judged where the specimen is quasi-static: the recorded inertial number (the peak over
 // tenths of the sample interval, recorder.h) at most the cap at the sample and at both neighbours
-// (a collapse's onset falls on the sample before the fast one: measured, F_n 5.4 % low at I = 6.6e-4
-// just before a sample at 2.7e-3). Samples above the cap are counted.
+// (a collapse's onset falls on the sample before the fast one: measured with the interval-mean
+// number this replaced, F_n 5.4 % low at I = 6.6e-4 just before a sample at 2.7e-3). Samples above
+// the cap are counted.
 struct ServoCheck {
   double worst = 0;                   // largest |F_n - target| / target over quasi-static samples
   std::size_t avalanche_samples = 0;  // samples with an inertial number above the cap

@@ -119,9 +119,11 @@ std::pair<Refit, dem::ModelVariant> refit_mechanism(VariantRunner& runner, const
   const double guess = std::log(values[0]) + std::log(std::clamp(amplitude, 0.05, 20.0)) / main.strength_exponent;
   double start = guess, start_value = objective({guess});
   int scanned = 1;
+  const double log_lo = std::log(std::max(main.lo, 1e-300)), log_hi = std::log(main.hi);
   for (int j = -settings.refit_scan_doublings; j <= settings.refit_scan_doublings; ++j) {
-    const double x = std::clamp(guess + j * std::log(2.0), std::log(std::max(main.lo, 1e-300)), std::log(main.hi));
-    if (j == 0 || x == start) continue;
+    if (j == 0) continue;
+    // A value clamped to a bound twice comes back from the runner's cache.
+    const double x = std::clamp(guess + j * std::log(2.0), log_lo, log_hi);
     const double v = objective({x});
     ++scanned;
     if (v < start_value) {

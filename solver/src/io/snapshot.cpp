@@ -13,7 +13,7 @@ namespace ballast::dem {
 namespace {
 
 constexpr const char* kSchema = "ballast-dem-snapshot";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: contacts carry a rolling moment
 
 nlohmann::json to_json(const Material& m) {
   nlohmann::json j{{"name", m.name},       {"young", m.young}, {"poisson", m.poisson}, {"friction", m.friction},
@@ -48,7 +48,7 @@ std::vector<Vec3> vec3s(const h5::File& f, const std::string& name, std::size_t 
 
 void write_pairs(h5::File& f, const std::string& at, const PairList& pl) {
   const std::size_t n = pl.size();
-  std::vector<Vec3> shear(n), normal(n);
+  std::vector<Vec3> shear(n), normal(n), rolling(n);
   std::vector<double> radius(n), mu(n);
   std::vector<std::uint8_t> yielding(n), sliding(n);
   for (std::size_t p = 0; p < n; ++p) {
@@ -58,6 +58,7 @@ void write_pairs(h5::File& f, const std::string& at, const PairList& pl) {
     mu[p] = pl.state[p].mu;
     yielding[p] = pl.state[p].yielding;
     sliding[p] = pl.state[p].sliding;
+    rolling[p] = pl.state[p].rolling_moment;
   }
   f.write(at + "/first", pl.first.data(), n);
   f.write(at + "/second", pl.second.data(), n);
@@ -68,6 +69,7 @@ void write_pairs(h5::File& f, const std::string& at, const PairList& pl) {
   f.write(at + "/mu", mu.data(), n, 1);
   f.write(at + "/yielding", yielding.data(), n);
   f.write(at + "/sliding", sliding.data(), n);
+  f.write(at + "/rolling_moment", flat(rolling), n, 3);
   f.write(at + "/force", flat(pl.force), n, 3);
   f.write(at + "/torque_second", flat(pl.torque_second), n, 3);
   f.write(at + "/normal_force", pl.normal_force.data(), n, 1);
@@ -83,8 +85,9 @@ PairList read_pairs(const h5::File& f, const std::string& at, std::size_t n) {
   const auto shear = vec3s(f, at + "/shear_force", n), normal = vec3s(f, at + "/normal", n);
   const auto radius = f.doubles(at + "/radius", n, 1), mu = f.doubles(at + "/mu", n, 1);
   const auto yielding = f.u8(at + "/yielding", n), sliding = f.u8(at + "/sliding", n);
+  const auto rolling = vec3s(f, at + "/rolling_moment", n);
   for (std::size_t p = 0; p < n; ++p)
-    pl.state[p] = ContactState{shear[p], normal[p], radius[p], mu[p], yielding[p] != 0, sliding[p] != 0};
+    pl.state[p] = ContactState{shear[p], normal[p], radius[p], mu[p], yielding[p] != 0, sliding[p] != 0, rolling[p]};
   pl.force = vec3s(f, at + "/force", n);
   pl.torque_second = vec3s(f, at + "/torque_second", n);
   pl.normal_force = f.doubles(at + "/normal_force", n, 1);

@@ -4,23 +4,9 @@
 #include <numbers>
 
 #include "ballast/dem/law_registry.h"
+#include "ballast/dem/laws/law_options.h"
 
 namespace ballast::dem {
-namespace {
-
-double number_in(const nlohmann::json& j, const std::string& key, const std::string& where, double lo,
-                 double hi) {
-  const auto& v = j.at(key);
-  if (!v.is_number()) throw ConfigError(where + "." + key + ": expected a number");
-  const double x = v.get<double>();
-  if (!(x >= lo && x <= hi))
-    throw ConfigError(where + "." + key + ": " + std::to_string(x) + " is outside [" + std::to_string(lo) +
-                      ", " + std::to_string(hi) + "]");
-  return x;
-}
-
-}  // namespace
-
 HertzMindlin::Params HertzMindlin::parse(const nlohmann::json& j, const std::string& where) {
   Params p;
   if (j.is_null()) return p;
@@ -32,12 +18,12 @@ HertzMindlin::Params HertzMindlin::parse(const nlohmann::json& j, const std::str
   if (j.contains("en") && (j.contains("betan") || j.contains("betas")))
     throw ConfigError(where + ": give either en or betan/betas, not both (YADE refuses the same)");
   if (j.contains("en")) {
-    const double en = number_in(j, "en", where, 0.0, 1.0);
+    const double en = option_in(j, "en", where, 0.0, 1.0);
     if (!(en > 0)) throw ConfigError(where + ".en: must be > 0");
     p.restitution = en;
   }
-  if (j.contains("betan")) p.betan = number_in(j, "betan", where, 0.0, 1.0);
-  p.betas = j.contains("betas") ? number_in(j, "betas", where, 0.0, 1.0) : p.betan;
+  if (j.contains("betan")) p.betan = option_in(j, "betan", where, 0.0, 1.0);
+  p.betas = j.contains("betas") ? option_in(j, "betas", where, 0.0, 1.0) : p.betan;
   return p;
 }
 

@@ -1,5 +1,7 @@
 #include "ballast/dem/mechanisms/cdm_variant.h"
 
+#include "ballast/dem/law_registry.h"
+
 namespace ballast::dem {
 
 bool runs_cdm_family(const ModelVariant& v) { return v.law == "cdm" || v.law == "cdm_creep"; }
@@ -7,7 +9,11 @@ bool runs_cdm_family(const ModelVariant& v) { return v.law == "cdm" || v.law == 
 void switch_to_cdm(ModelVariant& v) {
   if (runs_cdm_family(v)) return;
   v.law = "cdm";
-  v.law_options = nlohmann::json::object();  // Hertz-Mindlin's dashpot options have no CDM meaning
+  // Hertz-Mindlin's dashpot options have no CDM meaning; modifiers (rolling resistance) act on any law.
+  nlohmann::json kept = nlohmann::json::object();
+  for (const auto& key : registered_law_modifiers())
+    if (v.law_options.contains(key)) kept[key] = v.law_options.at(key);
+  v.law_options = kept;
 }
 
 double unreachable_sigma_max(const Material& ballast) {

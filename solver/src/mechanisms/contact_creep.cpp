@@ -27,7 +27,7 @@ class ContactCreep final : public Mechanism {
       throw ConfigError("contact creep acts on the CDM's damaged contacts: the ballast '" + v.ballast.name +
                         "' has no sigma_max (switch on contact_yielding first)");
     v.law = "cdm_creep";
-    v.law_options = {{"creep_time", values[0]}};
+    v.law_options["creep_time"] = values[0];
   }
 };
 

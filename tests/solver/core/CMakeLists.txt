@@ -1,4 +1,4 @@
-ballast_add_test(solver_core_law_test SOURCES law_registry_test.cpp hertz_mindlin_test.cpp
+ballast_add_test(solver_core_law_test SOURCES law_registry_test.cpp hertz_mindlin_test.cpp rolling_resistance_test.cpp
   LIBS ballast_solver)
 ballast_add_test(solver_core_body_test SOURCES rigid_shape_test.cpp free_rotation_test.cpp
   LIBS ballast_solver)

@@ -23,7 +23,7 @@ TEST(DiagnosisMechanisms, CatalogueHoldsEachWithADescription) {
     EXPECT_FALSE(m->parameters(hertz_mindlin_variant()).empty()) << m->name();
   }
   EXPECT_EQ(names, (std::vector<std::string>{"contact_creep", "contact_yielding", "frame_compliance",
-                                             "stress_dependent_friction"}));
+                                             "rolling_resistance", "stress_dependent_friction"}));
   try {
     find_mechanism("plate_wobble");
     FAIL() << "an unknown mechanism was found";
@@ -59,6 +59,21 @@ TEST(DiagnosisMechanisms, ParametersWithUnitsAndClearErrors) {
   }
   EXPECT_THROW(apply_mechanisms(w, {{"frame_compliance", {{"compliance", "2 kN"}}}}, "t"), ConfigError);
   EXPECT_THROW(apply_mechanisms(w, {{"frame_compliance", {{"compliance", -1}}}}, "t"), ConfigError);
+}
+
+TEST(DiagnosisMechanisms, RollingResistanceSurvivesTheSwitchToTheCdmAndCreep) {
+  ModelVariant v = hertz_mindlin_variant();
+  v.law_options = {{"betan", 0.1}};
+  apply_mechanisms(v, {{"rolling_resistance", {{"coefficient", 0.15}}}}, "test");
+  EXPECT_EQ(v.law, "hertz_mindlin");
+  EXPECT_DOUBLE_EQ(v.law_options.at("rolling_resistance").at("coefficient").get<double>(), 0.15);
+  apply_mechanisms(v, {{"contact_yielding", nlohmann::json::object()}, {"contact_creep", nlohmann::json::object()}},
+                   "test");
+  EXPECT_EQ(v.law, "cdm_creep");
+  EXPECT_FALSE(v.law_options.contains("betan"));  // a Hertz-Mindlin option
+  EXPECT_DOUBLE_EQ(v.law_options.at("rolling_resistance").at("coefficient").get<double>(), 0.15);
+  EXPECT_DOUBLE_EQ(v.law_options.at("creep_time").get<double>(), 1.0);
+  EXPECT_THROW(apply_mechanisms(v, {{"rolling_resistance", {{"coefficient", 0.5}}}}, "test"), ConfigError);
 }
 
 TEST(DiagnosisMechanisms, FrictionOnHertzMindlinKeepsContactsElastic) {

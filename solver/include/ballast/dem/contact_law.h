@@ -45,6 +45,7 @@ struct ContactState {
   double mu = 0;                    // friction coefficient used in the last step
   bool yielding = false;            // took the yield branch in this step (YADE isYielding)
   bool sliding = false;             // hit the Coulomb cap in this step (YADE isSliding)
+  Vec3 rolling_moment = Vec3::Zero();  // N m on body 1, modifiers/rolling_resistance.h (zero without it)
 };
 
 // Kinematics of one contact in this step, computed by the geometry stage.

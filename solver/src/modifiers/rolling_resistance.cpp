@@ -1,0 +1,94 @@
+#include "ballast/dem/modifiers/rolling_resistance.h"
+
+#include <omp.h>
+
+#include "ballast/dem/law_registry.h"
+#include "ballast/dem/laws/law_options.h"
+
+namespace ballast::dem {
+namespace {
+
+class RollingResistanceLoop final : public ForceLoop {
+ public:
+  RollingResistanceLoop(std::unique_ptr<ForceLoop> base, const RollingParams& p) : base_(std::move(base)), params_(p) {}
+  const char* law() const override { return base_->law(); }
+  PairConstants combine(const Material& a, const Material& b, double r0) const override {
+    return base_->combine(a, b, r0);
+  }
+
+  // Threads split the list at row starts as the law's pass does, so each owns whole rows and adds to
+  // their row torques alone, in list order.
+  void sphere_pairs(const ForceContext& ctx, PairList& pl) const override {
+    base_->sphere_pairs(ctx, pl);
+    const Spheres& s = ctx.spheres;
+    const std::size_t n = pl.size();
+#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs)
+    {
+      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t end = detail::thread_start(pl, t + 1, threads);
+      for (std::size_t p = detail::thread_start(pl, t, threads); p < end; ++p) {
+        if (!pl.touching[p]) continue;
+        const std::uint32_t i = pl.first[p], j = pl.second[p];
+        const Vec3 m = step(ctx, pl, p, s.angular_velocity[i] - s.angular_velocity[j]);
+        pl.row_torque[i] += m;
+        pl.torque_second[p] -= m;
+      }
+    }
+  }
+
+  // The wall is body 1 and does not turn; its moment is not recorded.
+  void wall_pairs(const ForceContext& ctx, PairList& pl) const override {
+    base_->wall_pairs(ctx, pl);
+    const auto n = static_cast<std::ptrdiff_t>(pl.size());
+#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
+    for (std::ptrdiff_t p = 0; p < n; ++p) {
+      if (!in_contact(pl.state[p])) continue;
+      pl.torque_second[p] -= step(ctx, pl, static_cast<std::size_t>(p), -ctx.spheres.angular_velocity[pl.second[p]]);
+    }
+  }
+
+ private:
+  Vec3 step(const ForceContext& ctx, PairList& pl, std::size_t p, const Vec3& relative) const {
+    ContactState& st = pl.state[p];
+    st.rolling_moment = rolling_moment(st.rolling_moment, st.normal, relative, pl.normal_stiffness[p],
+                                       ctx.constants[pl.type[p]].r0, pl.normal_force[p], ctx.dt, params_);
+    return st.rolling_moment;
+  }
+
+  std::unique_ptr<ForceLoop> base_;
+  RollingParams params_;
+};
+
+std::unique_ptr<ForceLoop> wrap(std::unique_ptr<ForceLoop> base, const nlohmann::json& options, const std::string& where) {
+  return std::make_unique<RollingResistanceLoop>(std::move(base), parse_rolling(options, where));
+}
+
+[[maybe_unused]] const bool registered = register_law_modifier("rolling_resistance", &wrap);
+
+}  // namespace
+
+RollingParams parse_rolling(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw ConfigError(where + ": expected an object {\"coefficient\": mu_r}");
+  for (const auto& [key, value] : j.items())
+    if (key != "coefficient" && key != "stiffness_factor" && key.rfind('_', 0) != 0)
+      throw ConfigError(where + "." + key + ": unknown option of 'rolling_resistance' (known: coefficient, stiffness_factor)");
+  if (!j.contains("coefficient")) throw ConfigError(where + ".coefficient: required by 'rolling_resistance'");
+  RollingParams p;
+  p.coefficient = option_in(j, "coefficient", where, 0, 0.4);
+  if (j.contains("stiffness_factor")) p.stiffness_factor = option_in(j, "stiffness_factor", where, 0.01, 2.25);
+  return p;
+}
+
+Vec3 rolling_moment(const Vec3& previous, const Vec3& normal, const Vec3& relative_angular_velocity, double kn,
+                    double radius, double normal_force, double dt, const RollingParams& p) {
+  if (!(normal_force > 0)) return Vec3::Zero();
+  const Vec3 turn = relative_angular_velocity - normal.dot(relative_angular_velocity) * normal;
+  const double kr = p.stiffness_factor * p.coefficient * p.coefficient * radius * radius * kn;
+  Vec3 m = previous - normal.dot(previous) * normal - kr * dt * turn;
+  const double cap = p.coefficient * radius * normal_force, size = m.norm();
+  if (size > cap) m *= cap / size;
+  return m;
+}
+
+}  // namespace ballast::dem

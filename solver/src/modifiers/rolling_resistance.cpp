@@ -4,22 +4,20 @@
 
 #include "ballast/dem/law_registry.h"
 #include "ballast/dem/laws/law_options.h"
+#include "ballast/dem/modifiers/modifier_loop.h"
 
 namespace ballast::dem {
 namespace {
 
-class RollingResistanceLoop final : public ForceLoop {
+class RollingResistanceLoop final : public ModifierLoop {
  public:
-  RollingResistanceLoop(std::unique_ptr<ForceLoop> base, const RollingParams& p) : base_(std::move(base)), params_(p) {}
-  const char* law() const override { return base_->law(); }
-  PairConstants combine(const Material& a, const Material& b, double r0) const override {
-    return base_->combine(a, b, r0);
-  }
+  RollingResistanceLoop(std::unique_ptr<ForceLoop> base, const RollingParams& p)
+      : ModifierLoop(std::move(base)), params_(p) {}
 
+ private:
   // Threads split the list at row starts as the law's pass does, so each owns whole rows and adds to
   // their row torques alone, in list order.
-  void sphere_pairs(const ForceContext& ctx, PairList& pl) const override {
-    base_->sphere_pairs(ctx, pl);
+  void after_sphere_pairs(const ForceContext& ctx, PairList& pl) const override {
     const Spheres& s = ctx.spheres;
     const std::size_t n = pl.size();
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs)
@@ -38,8 +36,7 @@ class RollingResistanceLoop final : public ForceLoop {
   }
 
   // The wall is body 1 and does not turn; its moment is not recorded.
-  void wall_pairs(const ForceContext& ctx, PairList& pl) const override {
-    base_->wall_pairs(ctx, pl);
+  void after_wall_pairs(const ForceContext& ctx, PairList& pl) const override {
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
     for (std::ptrdiff_t p = 0; p < n; ++p) {
@@ -48,7 +45,6 @@ class RollingResistanceLoop final : public ForceLoop {
     }
   }
 
- private:
   Vec3 step(const ForceContext& ctx, PairList& pl, std::size_t p, const Vec3& relative) const {
     ContactState& st = pl.state[p];
     st.rolling_moment = rolling_moment(st.rolling_moment, st.normal, relative, pl.normal_stiffness[p],
@@ -56,7 +52,6 @@ class RollingResistanceLoop final : public ForceLoop {
     return st.rolling_moment;
   }
 
-  std::unique_ptr<ForceLoop> base_;
   RollingParams params_;
 };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ballast/dem/control/tilt_seat.h"
 #include "ballast/dem/integrate/numerical_damping.h"
 #include "ballast/dem/integrate/rigid_rotation.h"
 #include "ballast/dem/law_registry.h"
@@ -164,6 +165,22 @@ std::uint32_t Simulation::add_wall(const Wall& wall) {
   return static_cast<std::uint32_t>(walls_.size() - 1);
 }
 
+void Simulation::set_tilt_seat(std::uint32_t group, const TiltSeat& seat) {
+  WallGroup& g = groups_.at(group);
+  TiltSeat s = seat;
+  s.axis.normalize();
+  validate(s);
+  s.reach = 0;
+  for (const Wall& w : walls_) {
+    if (w.group != group) continue;
+    if (!std::isfinite(w.half_u) || !std::isfinite(w.half_v))
+      throw std::invalid_argument("set_tilt_seat: group '" + g.name + "' has an unbounded wall");
+    s.reach = std::max(s.reach, (w.centre - s.pivot).norm() + std::hypot(w.half_u, w.half_v));
+  }
+  g.seat = s;
+  lists_dirty_ = true;
+}
+
 void Simulation::set_driver(std::uint32_t group, std::shared_ptr<WallDriver> driver) {
   WallGroup& g = groups_.at(group);
   g.driver = std::move(driver);
@@ -225,7 +242,14 @@ std::vector<PlacedWall> Simulation::placed_walls() const {
   placed.reserve(walls_.size());
   for (const Wall& w : walls_) {
     const WallGroup& g = groups_[w.group];
-    placed.push_back({current_centre(w, g), w.normal, w.u, w.v, w.half_u, w.half_v, g.velocity, w.material});
+    if (!g.seat) {
+      placed.push_back({current_centre(w, g), w.normal, w.u, w.v, w.half_u, w.half_v, g.velocity, w.material});
+      continue;
+    }
+    const Eigen::Matrix3d turn = g.orientation.toRotationMatrix();
+    const Vec3 arm = turn * (w.centre - g.seat->pivot);
+    placed.push_back({g.seat->pivot + g.displacement + arm, turn * w.normal, turn * w.u, turn * w.v, w.half_u,
+                      w.half_v, g.velocity + g.angular_velocity.cross(arm), w.material, g.angular_velocity});
   }
   return placed;
 }
@@ -249,11 +273,13 @@ void Simulation::rebuild() {
   sphere_drift_ = 0;
 }
 
-void Simulation::sum_wall_groups() {
+void Simulation::sum_wall_groups(std::span<const PlacedWall> placed) {
   for (WallGroup& g : groups_) {
     g.force.setZero();
     g.stiffness = 0;
     g.contacts = 0;
+    g.moment.setZero();
+    g.rotational_stiffness = 0;
   }
   const PairList& pl = lists_.walls;
   for (std::size_t p = 0; p < pl.size(); ++p) {
@@ -262,12 +288,31 @@ void Simulation::sum_wall_groups() {
     g.force += pl.force[p];
     g.stiffness += pl.normal_stiffness[p];
     if (pl.normal_force[p] > 0) ++g.contacts;
+    if (!g.seat) continue;
+    const std::uint32_t k = pl.second[p];
+    const WallGap gap = wall_gap(placed[pl.first[p]], spheres_.position[k], spheres_.radius[k]);
+    const Vec3 arm = spheres_.position[k] - gap.distance * gap.normal - (g.seat->pivot + g.displacement);
+    const Vec3 lever = arm.cross(gap.normal);
+    g.moment += arm.cross(pl.force[p]);
+    g.rotational_stiffness += 0.5 * pl.normal_stiffness[p] * (lever - g.seat->axis.dot(lever) * g.seat->axis).squaredNorm();
   }
 }
 
 void Simulation::drive_walls() {
-  for (WallGroup& g : groups_)
+  for (WallGroup& g : groups_) {
     if (g.driver) g.velocity = g.driver->velocity(g, time_, dt_);
+    if (g.seat) g.angular_velocity = tilt_rate(g, dt_);
+  }
+}
+
+void Simulation::move_walls() {
+  for (WallGroup& g : groups_) {
+    g.displacement += dt_ * g.velocity;
+    if (!g.seat) continue;
+    const double angle = g.angular_velocity.norm() * dt_;
+    if (angle > 0)
+      g.orientation = (GroupTurn(Eigen::AngleAxisd(angle, g.angular_velocity.normalized())) * g.orientation).normalized();
+  }
 }
 
 void Simulation::integrate() {
@@ -358,11 +403,11 @@ void Simulation::step() {
   const ForceContext ctx{spheres_, placed, table_.constants(), dt_};
   law_->sphere_pairs(ctx, lists_.spheres);
   law_->wall_pairs(ctx, lists_.walls);
-  sum_wall_groups();
+  sum_wall_groups(placed);
   drive_walls();
   if (after_forces_) after_forces_(*this);
   integrate();
-  for (WallGroup& g : groups_) g.displacement += dt_ * g.velocity;
+  move_walls();
   time_ += dt_;
   ++steps_;
 }

@@ -155,8 +155,13 @@ double largest_sphere_displacement(const Spheres& s, const NeighbourReference& r
 double largest_group_displacement(std::span<const WallGroup> groups, const NeighbourReference& ref) {
   if (ref.group_displacement.size() != groups.size()) return std::numeric_limits<double>::infinity();
   double d = 0;
-  for (std::size_t g = 0; g < groups.size(); ++g)
-    d = std::max(d, (groups[g].displacement - ref.group_displacement[g]).norm());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    double moved = (groups[g].displacement - ref.group_displacement[g]).norm();
+    // A turning group's walls move by at most the angle turned times their reach.
+    if (groups[g].seat && g < ref.group_orientation.size())
+      moved += groups[g].orientation.angularDistance(ref.group_orientation[g]) * groups[g].seat->reach;
+    d = std::max(d, moved);
+  }
   return d;
 }
 
@@ -214,7 +219,11 @@ void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
   lists.incidence = build_incidence(lists.spheres, lists.walls, spheres.size());
   lists.reference.sphere_position = spheres.position;
   lists.reference.group_displacement.resize(groups.size());
-  for (std::size_t g = 0; g < groups.size(); ++g) lists.reference.group_displacement[g] = groups[g].displacement;
+  lists.reference.group_orientation.resize(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    lists.reference.group_displacement[g] = groups[g].displacement;
+    lists.reference.group_orientation[g] = groups[g].orientation;
+  }
   ++lists.builds;
 }
 

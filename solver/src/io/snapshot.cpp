@@ -46,6 +46,32 @@ std::vector<Vec3> vec3s(const h5::File& f, const std::string& name, std::size_t 
   return out;
 }
 
+// A group's seat and turn, in the meta block: JSON numbers keep every bit of a double.
+nlohmann::json to_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json to_json(const GroupTurn& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+Vec3 vec3_from_json(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+GroupTurn quaternion_from_json(const nlohmann::json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(), j.at(3).get<double>()};
+}
+
+nlohmann::json tilt_to_json(const WallGroup& g) {
+  const TiltSeat& t = *g.seat;
+  return {{"pivot", to_json(t.pivot)},          {"axis", to_json(t.axis)},
+          {"compliance", t.compliance},         {"gain", t.gain},
+          {"max_rate", t.max_rate},             {"reach", t.reach},
+          {"orientation", to_json(g.orientation)}, {"angular_velocity", to_json(g.angular_velocity)},
+          {"moment", to_json(g.moment)},        {"rotational_stiffness", g.rotational_stiffness}};
+}
+
+void tilt_from_json(const nlohmann::json& j, WallGroup& g) {
+  g.seat = TiltSeat{vec3_from_json(j.at("pivot")), vec3_from_json(j.at("axis")), j.at("compliance").get<double>(),
+                    j.at("gain").get<double>(),     j.at("max_rate").get<double>(), j.at("reach").get<double>()};
+  g.orientation = quaternion_from_json(j.at("orientation"));
+  g.angular_velocity = vec3_from_json(j.at("angular_velocity"));
+  g.moment = vec3_from_json(j.at("moment"));
+  g.rotational_stiffness = j.at("rotational_stiffness").get<double>();
+}
+
 void write_pairs(h5::File& f, const std::string& at, const PairList& pl) {
   const std::size_t n = pl.size();
   std::vector<Vec3> shear(n), normal(n), rolling(n);
@@ -114,7 +140,7 @@ struct SnapshotAccess {
                         {"time", s.time_},
                         {"steps", s.steps_},
                         {"dt", s.dt_},
-                        {"gravity", {s.gravity_.x(), s.gravity_.y(), s.gravity_.z()}},
+                        {"gravity", to_json(s.gravity_)},
                         {"damping", s.damping_},
                         {"damp_gravity", s.damp_gravity_},
                         {"skin", s.skin_},
@@ -127,11 +153,16 @@ struct SnapshotAccess {
                       {"groups", s.groups_.size()},  {"sphere_pairs", s.lists_.spheres.size()},
                       {"wall_pairs", s.lists_.walls.size()},
                       {"reference", s.lists_.reference.sphere_position.size()}};
-    for (const WallGroup& g : s.groups_)
-      meta["groups"].push_back({{"name", g.name},
-                                {"contacts", g.contacts},
-                                {"stiffness", g.stiffness},
-                                {"driver", g.driver ? g.driver->save() : g.saved_driver_state}});
+    for (const WallGroup& g : s.groups_) {
+      nlohmann::json gm = {{"name", g.name},
+                           {"contacts", g.contacts},
+                           {"stiffness", g.stiffness},
+                           {"driver", g.driver ? g.driver->save() : g.saved_driver_state}};
+      if (g.seat) gm["tilt"] = tilt_to_json(g);
+      meta["groups"].push_back(gm);
+    }
+    for (const GroupTurn& q : s.lists_.reference.group_orientation)
+      meta["reference_orientation"].push_back(to_json(q));
     write_atomically(path, [&](const std::filesystem::path& tmp) {
       h5::File f = h5::File::create(tmp);
       f.write_text("meta", meta.dump());
@@ -283,6 +314,7 @@ struct SnapshotAccess {
         wg.stiffness = gm.at("stiffness").get<double>();
         wg.contacts = gm.at("contacts").get<std::size_t>();
         wg.saved_driver_state = gm.at("driver");
+        if (gm.contains("tilt")) tilt_from_json(gm.at("tilt"), wg);
         s.groups_.push_back(std::move(wg));
       }
       s.lists_.spheres = read_pairs(f, "pairs/spheres", counts.at("sphere_pairs"));
@@ -304,12 +336,13 @@ struct SnapshotAccess {
         throw std::runtime_error(path.string() + ": neighbours/group_displacement has " + std::to_string(references) +
                                  " rows for " + std::to_string(g) + " wall groups");
       s.lists_.reference.group_displacement = vec3s(f, "neighbours/group_displacement", references);
+      for (const auto& q : meta.value("reference_orientation", nlohmann::json::array()))
+        s.lists_.reference.group_orientation.push_back(quaternion_from_json(q));
       s.lists_.builds = meta.at("builds").get<std::uint64_t>();
       s.time_ = meta.at("time").get<double>();
       s.steps_ = meta.at("steps").get<std::uint64_t>();
       s.dt_ = meta.at("dt").get<double>();
-      const auto& gravity = meta.at("gravity");
-      s.gravity_ = Vec3(gravity.at(0).get<double>(), gravity.at(1).get<double>(), gravity.at(2).get<double>());
+      s.gravity_ = vec3_from_json(meta.at("gravity"));
       s.damping_ = meta.at("damping").get<double>();
       s.damp_gravity_ = meta.at("damp_gravity").get<bool>();
       s.skin_ = meta.at("skin").get<double>();

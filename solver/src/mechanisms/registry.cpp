@@ -22,18 +22,25 @@ std::string known_names() {
 }  // namespace
 
 double parse_parameter(const nlohmann::json& value, const std::string& dimension, const std::string& where) {
-  if (dimension != "compliance") return parse_quantity(value, dimension, where);
+  // Dimensions the configuration loader lacks, with their units.
+  static const std::map<std::string, std::map<std::string, double>> extra = {
+      {"compliance", {{"m/N", 1.0}, {"um/kN", 1e-9}, {"mm/kN", 1e-6}}},
+      {"rotational_compliance", {{"rad/(N m)", 1.0}, {"mrad/(kN m)", 1e-6}, {"urad/(N m)", 1e-6}}}};
+  const auto units = extra.find(dimension);
+  if (units == extra.end()) return parse_quantity(value, dimension, where);
+  std::string known;
+  for (const auto& [unit, factor] : units->second) known += (known.empty() ? "" : ", ") + unit;
   if (value.is_number()) return value.get<double>();
-  if (!value.is_string()) throw ConfigError(where + ": expected a number or a string with a unit of compliance");
-  std::istringstream in(value.get<std::string>());
+  if (!value.is_string())
+    throw ConfigError(where + ": expected a number or a string with a unit of " + dimension + " (" + known + ")");
+  const std::string text = value.get<std::string>();
+  const auto space = text.find(' ');
   double number = 0;
-  std::string unit;
-  in >> number >> unit;
-  const std::map<std::string, double> units = {{"m/N", 1.0}, {"um/kN", 1e-9}, {"mm/kN", 1e-6}};
-  const auto found = units.find(unit);
-  if (!in.eof() || in.fail() || found == units.end())
-    throw ConfigError(where + ": expected a number with a unit of compliance (m/N, um/kN, mm/kN), got '" +
-                      value.get<std::string>() + "'");
+  std::istringstream in(text.substr(0, space));
+  in >> number;
+  const auto found = space == std::string::npos ? units->second.end() : units->second.find(text.substr(space + 1));
+  if (in.fail() || !in.eof() || found == units->second.end())
+    throw ConfigError(where + ": expected a number with a unit of " + dimension + " (" + known + "), got '" + text + "'");
   return number * found->second;
 }
 
@@ -43,7 +50,11 @@ nlohmann::json ModelVariant::to_json() const {
                       {"c2", ballast.c2}};
   if (ballast.sigma_max) m["sigma_max"] = *ballast.sigma_max;
   if (ballast.beta) m["beta"] = *ballast.beta;
-  return {{"ballast", m}, {"law", law}, {"law_options", law_options}, {"frame_compliance", frame_compliance}};
+  return {{"ballast", m},
+          {"law", law},
+          {"law_options", law_options},
+          {"frame_compliance", frame_compliance},
+          {"plate_tilt_compliance", plate_tilt_compliance}};
 }
 
 bool register_mechanism(std::unique_ptr<Mechanism> m) {

@@ -41,9 +41,10 @@ class AbrasionLoop final : public ModifierLoop {
       const PlacedWall& w = ctx.walls[pl.first[p]];
       const std::uint32_t k = pl.second[p];
       const double r = s.radius[k];
-      const double overlap = wall_gap(w, s.position[k], r).overlap;
-      const Vec3 v = detail::incident_velocity(w.velocity, Vec3::Zero(), hertzian_wall_factor * r, s.velocity[k],
-                                               s.angular_velocity[k], r, overlap, st.normal);
+      const WallGap gap = wall_gap(w, s.position[k], r);
+      const Vec3 v = detail::incident_velocity(wall_velocity_at(w, s.position[k] - gap.distance * gap.normal),
+                                               Vec3::Zero(), hertzian_wall_factor * r, s.velocity[k],
+                                               s.angular_velocity[k], r, gap.overlap, st.normal);
       st.radius = worn_radius(ctx.constants[pl.type[p]], st, pl.normal_force[p], slip_speed(v, st.normal) * ctx.dt, params_);
     }
   }

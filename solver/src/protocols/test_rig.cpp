@@ -167,6 +167,9 @@ RiggedTest rig_test(const Simulation& specimen, const RigSetup& setup) {
   add_rectangle(sim, rig.upper, steel, o + Vec3(L + setup.lip / 2, W / 2, split), -Z, X, setup.lip / 2, Y, W / 2);
   rig.plate = sim.add_wall_group("plate");
   add_rectangle(sim, rig.plate, steel, o + Vec3(L / 2, W / 2, top), -Z, X, L / 2, Y, W / 2);
+  if (setup.plate_tilt_compliance > 0)
+    sim.set_tilt_seat(rig.plate, TiltSeat{.pivot = o + Vec3(L / 2, W / 2, top), .axis = -Z,
+                                          .compliance = setup.plate_tilt_compliance});
 
   sim.set_gravity(Vec3(0, 0, -setup.gravity / setup.density_scale));
   sim.set_time_step(setup.time_step_safety * sim.stable_time_step().limit);

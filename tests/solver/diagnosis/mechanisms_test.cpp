@@ -22,7 +22,7 @@ TEST(DiagnosisMechanisms, CatalogueHoldsEachWithADescription) {
     EXPECT_GT(m->description().size(), 200u) << m->name();
     EXPECT_FALSE(m->parameters(hertz_mindlin_variant()).empty()) << m->name();
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"abrasion", "contact_creep", "contact_yielding", "frame_compliance",
+  EXPECT_EQ(names, (std::vector<std::string>{"abrasion", "contact_creep", "contact_yielding", "frame_compliance", "plate_tilt",
                                              "rolling_resistance", "stress_dependent_friction"}));
   try {
     find_mechanism("plate_wobble");

@@ -99,7 +99,9 @@ Recording VariantRunner::run(const dem::ModelVariant& v, const TestRequest& r, c
       return cached;
     }
   }
-  dem::RiggedTest rig = dem::rig_test(specimen(r.seed), dem::rig_setup(study_, v.ballast, v.law, v.law_options));
+  dem::RigSetup setup = dem::rig_setup(study_, v.ballast, v.law, v.law_options);
+  setup.plate_tilt_compliance = v.plate_tilt_compliance;
+  dem::RiggedTest rig = dem::rig_test(specimen(r.seed), setup);
   Recording rec = dem::run_test(std::move(rig), plan, {}).recording;
   ++simulations_;
   rec.meta.source = Source::simulation;

@@ -81,6 +81,9 @@ class Simulation {
   std::span<const WallGroup> wall_groups() const { return groups_; }
   std::span<const Wall> walls() const { return walls_; }
   void set_driver(std::uint32_t group, std::shared_ptr<WallDriver> driver);
+  // Lets a group turn on a seat (control/tilt_seat.h). Throws std::invalid_argument for a bad seat
+  // or a group with an unbounded wall (its reach would be infinite).
+  void set_tilt_seat(std::uint32_t group, const TiltSeat& seat);
 
   // --- integration settings ---
   // Refuses dt <= 0 and dt above the stable limit, with a message that gives the limit.
@@ -128,8 +131,9 @@ class Simulation {
   friend struct SnapshotAccess;
   std::vector<PlacedWall> placed_walls() const;
   void rebuild();
-  void sum_wall_groups();
+  void sum_wall_groups(std::span<const PlacedWall> placed);
   void drive_walls();
+  void move_walls();
   void integrate();
   std::uint32_t sphere_pair_type(std::uint32_t i, std::uint32_t j);
   std::uint32_t wall_pair_type(std::uint32_t w, std::uint32_t s);

@@ -200,10 +200,11 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
     ContactInput in;
     in.overlap = gap.overlap;
     in.normal = gap.normal;
-    const Vec3 v_rel = detail::incident_velocity(w.velocity, Vec3::Zero(), hertzian_wall_factor * r,
+    const Vec3 wall_velocity = wall_velocity_at(w, s.position[k] - gap.distance * gap.normal);
+    const Vec3 v_rel = detail::incident_velocity(wall_velocity, Vec3::Zero(), hertzian_wall_factor * r,
                                                  s.velocity[k], s.angular_velocity[k], r, in.overlap,
                                                  in.normal);
-    detail::fill_kinematics(in, st, v_rel, s.velocity[k] - w.velocity, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
+    detail::fill_kinematics(in, st, v_rel, s.velocity[k] - wall_velocity, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
     in.reduced_mass = detail::reduced_mass(0.0, s.inverse_mass[k]);
     const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
     st.normal = in.normal;

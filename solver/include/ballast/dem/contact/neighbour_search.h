@@ -24,6 +24,7 @@ using PairTypeFn = std::function<std::uint32_t(std::uint32_t first, std::uint32_
 struct NeighbourReference {
   std::vector<Vec3> sphere_position;
   std::vector<Vec3> group_displacement;
+  std::vector<GroupTurn> group_orientation;
 };
 
 struct NeighbourLists {

@@ -9,13 +9,19 @@
 
 namespace ballast::dem {
 
-// A wall at its current place, with the velocity of its group.
+// A wall at its current place, with the velocity of its group at the wall's centre and the group's
+// angular velocity (zero unless it tilts).
 struct PlacedWall {
   Vec3 centre, normal, u, v;
   double half_u, half_v;
   Vec3 velocity;
   std::uint32_t material;
+  Vec3 angular_velocity = Vec3::Zero();
 };
+
+inline Vec3 wall_velocity_at(const PlacedWall& w, const Vec3& point) {
+  return w.velocity + w.angular_velocity.cross(point - w.centre);
+}
 
 struct WallGap {
   double overlap;   // m, r - distance

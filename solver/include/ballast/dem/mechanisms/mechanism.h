@@ -24,6 +24,7 @@ struct ModelVariant {
   std::string law;
   nlohmann::json law_options = nlohmann::json::object();
   double frame_compliance = 0;  // m/N, deflection of the frame the position sensors are mounted on
+  double plate_tilt_compliance = 0;  // rad/(N m), of the plate's seat (0: the plate stays level)
 
   nlohmann::json to_json() const;  // every field: a cache key and a record of what ran
   bool operator==(const ModelVariant&) const = default;

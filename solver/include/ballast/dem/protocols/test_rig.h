@@ -8,7 +8,8 @@
 //   upper frame (fixed): four side walls from the split height up (taller than the box when the
 //     specimen stands higher, as loose small specimens do), and a lip at the split height
 //     reaching beyond the +x side, facing down, over the lower frame's part that leaves the upper one.
-//   plate: a horizontal wall covering the box, facing down, first placed on the highest sphere.
+//   plate: a horizontal wall covering the box, facing down, first placed on the highest sphere; it
+//     stays level unless the setup gives it a tilt seat.
 //
 // The specimen's clumps are copied (member spheres in world coordinates, velocities) and take the
 // test's ballast material; its walls only tell where the box stands. Contact history is not copied:
@@ -33,6 +34,8 @@ struct RigSetup {
   double density_scale = 1;                              // densities x this, gravity / this
   double time_step_safety = 0.5;                         // of the Rayleigh step
   double gravity = 9.81;                                 // m/s2, before density scaling
+  // rad/(N m); 0 keeps the plate level, > 0 sets it on a tilt seat at its centre (control/tilt_seat.h).
+  double plate_tilt_compliance = 0;
 };
 
 // The study's box, steel, time step and density scaling for a ballast material under a law; the

@@ -10,6 +10,7 @@ add_library(ballast_analysis
   src/loading_cycles.cpp
   src/metrics_json.cpp
   src/recording_analysis.cpp
+  src/recording_scale.cpp
   src/relative_error.cpp
   src/series_checks.cpp
   src/shear_median.cpp

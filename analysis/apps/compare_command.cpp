@@ -7,6 +7,7 @@
 #include "ballast/analysis/error.h"
 #include "ballast/analysis/metrics_json.h"
 #include "ballast/analysis/recording_analysis.h"
+#include "ballast/analysis/recording_scale.h"
 #include "ballast/version.h"
 #include "commands.h"
 #include "options.h"
@@ -16,40 +17,19 @@ namespace {
 
 constexpr double deg = 180 / std::numbers::pi;
 
-// A reduced-scale simulation compared with full-scale recordings: forces scale with the box area,
-// vertical and horizontal paths with the box's height and length (a smoke test, not similarity).
-struct SimulationScale {
-  double force = 1, vertical = 1, horizontal = 1;
-  Recording apply(Recording r) const {
-    const auto scaled = [&](const char* name, double factor) {
-      if (!r.has(name)) return;
-      std::vector<double> v = r.values(name);
-      for (double& x : v) x *= factor;
-      r.set(name, r.channel(name).unit, std::move(v));
-    };
-    scaled(channel::normal_force, force);
-    scaled(channel::shear_force, force);
-    scaled(channel::vertical_path, vertical);
-    scaled(channel::shear_path, horizontal);
-    r.meta.normal_load *= force;
-    return r;
-  }
-};
-
 struct CompareCommand {
   std::string experiment, simulation, metrics_out, scaled_out, scale_from;
   AlignmentFlags alignment;
   WindowFlags windows;
-  SimulationScale scale;
+  ComparisonScale scale;
 
   void run() {
     if (!scale_from.empty()) {
-      const ComparisonScale c = load_study(scale_from).comparison;
-      scale = {c.force, c.vertical, c.horizontal};
+      scale = load_study(scale_from).comparison;
     }
     const Inputs in = read_all({experiment, simulation});
     const Recording& e = in.recordings[0];
-    const Recording s = scale.apply(in.recordings[1]);
+    const Recording s = scaled(in.recordings[1], scale);
     if (e.meta.test_kind != s.meta.test_kind)
       throw AnalysisError(simulation + ": test_kind '" + to_string(s.meta.test_kind) + "' differs from " + experiment +
                           "'s '" + to_string(e.meta.test_kind) + "'");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ballast/analysis/error.h"
+#include "ballast/analysis/recording_scale.h"
 #include "synthetic.h"
 
 namespace ballast::analysis {
@@ -38,6 +39,33 @@ TEST(AnalysisComparison, ShearErrorsOnTheOverlapOfTwoGrids) {
   EXPECT_EQ(c.samples, 281u);  // 0, 0.1, ..., 28.0 mm
   const std::vector<double> back{0, 2e-3, 1e-3};
   EXPECT_THROW(compare_shear({back, back, back}, {xs, vs, fs}), AnalysisError);
+}
+
+}  // namespace
+}  // namespace ballast::analysis
+
+namespace ballast::analysis {
+namespace {
+
+// The quick profile's scales (config/paper.json: area x 0.16, height x 0.5, length x 0.4): a
+// full-scale recording carried onto its box and back is the recording again.
+TEST(RecordingScale, CarriesForcesAndPathsByTheirRatiosAndBack) {
+  Recording r;
+  r.set(channel::normal_force, "N", {1000, 30000});
+  r.set(channel::shear_force, "N", {0, 6250});
+  r.set(channel::vertical_path, "m", {0, 0.004});
+  r.set(channel::shear_path, "m", {0, 0.025});
+  r.set(channel::time, "s", {0, 10});
+  r.meta.normal_load = 30000;
+  const ComparisonScale quick{6.25, 2, 2.5};
+  const Recording onto = scaled(r, inverse(quick));
+  EXPECT_DOUBLE_EQ(onto.values(channel::normal_force)[1], 4800);
+  EXPECT_DOUBLE_EQ(onto.values(channel::shear_force)[1], 1000);
+  EXPECT_DOUBLE_EQ(onto.values(channel::vertical_path)[1], 0.002);
+  EXPECT_DOUBLE_EQ(onto.values(channel::shear_path)[1], 0.01);
+  EXPECT_DOUBLE_EQ(onto.values(channel::time)[1], 10);  // time is not a length
+  EXPECT_DOUBLE_EQ(onto.meta.normal_load, 4800);
+  EXPECT_DOUBLE_EQ(scaled(onto, quick).values(channel::normal_force)[1], 30000);
 }
 
 }  // namespace

@@ -2,10 +2,12 @@
 // which mechanism explains it, the refit, as JSON and as a Markdown report section.
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "ballast/analysis/recording_scale.h"
 #include "ballast/atomic_file.h"
 
 using namespace ballast;
@@ -15,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Discrepancy diagnosis: locate the mismatch between a model and recordings by test phase, in "
                "units of the recordings' repeat scatter; rank the catalogue's mechanisms; refit the best."};
   std::string config = "config/paper.json", profile, patch_file, model, recordings, out, report, steps_file;
-  std::string cache = "results/diagnosis-cache";
+  std::string cache = "results/diagnosis-cache", recordings_scale = "profile";
   std::vector<std::uint64_t> seeds = {1, 2, 3};
   std::vector<std::string> mechanisms;
   bool no_refit = false;
@@ -28,6 +30,11 @@ int main(int argc, char** argv) {
   app.add_option("--mechanisms", mechanisms, "candidates (default: every registered one that applies)");
   app.add_option("--steps", steps_file, "JSON of sensitivity steps per mechanism, e.g. {\"frame_compliance\": {\"compliance\": 1e-7}}");
   app.add_flag("--no-refit", no_refit, "rank only");
+  app.add_option("--recordings-scale", recordings_scale,
+                 "profile: carry full-scale recordings onto the profile's box by the inverse of its comparison "
+                 "scales (forces / area ratio, paths / height and length ratios); none: take them as they are")
+      ->check(CLI::IsMember({"profile", "none"}))
+      ->capture_default_str();
   app.add_option("--cache", cache, "simulation cache folder")->capture_default_str();
   app.add_option("--out", out, "diagnosis JSON")->required();
   app.add_option("--report", report, "Markdown section (for make-report --section)");
@@ -49,11 +56,31 @@ int main(int argc, char** argv) {
       if (!in) throw ConfigError(steps_file + ": cannot open");
       s.steps = nlohmann::json::parse(in);
     }
+    std::vector<Recording> measured = read_recordings(recordings);
+    const ComparisonScale onto = recordings_scale == "profile" ? analysis::inverse(study.comparison) : ComparisonScale{};
+    bool surrogate = false;
+    for (Recording& r : measured) {
+      r = analysis::scaled(std::move(r), onto);
+      surrogate = surrogate || r.meta.source == Source::surrogate;
+    }
+    // What the reader must know before any number: where the recordings come from and their scale.
+    std::ostringstream provenance;
+    if (surrogate)
+      provenance << "**Computed from surrogate recordings** (bundled stand-ins for the measurements, "
+                    "data/README.md), not from the measured ones.\n\n";
+    if (!(onto == ComparisonScale{}))
+      provenance << "Recordings carried onto the '" << study.profile << "' profile's box: forces x " << onto.force
+                 << ", vertical path x " << onto.vertical << ", shear path x " << onto.horizontal << ".\n\n";
     VariantRunner runner(study, model, cache);
-    const Diagnosis d = diagnose(runner, model_variant(study, model), read_recordings(recordings), s);
-    std::fputs(d.words.c_str(), stdout);
-    write_atomically(out, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << d.to_json().dump(2) << "\n"; });
-    if (!report.empty()) write_atomically(report, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << d.markdown(); });
+    const Diagnosis d = diagnose(runner, model_variant(study, model), measured, s);
+    std::fputs((provenance.str() + d.words).c_str(), stdout);
+    nlohmann::json doc = d.to_json();
+    doc["recordings"] = {{"folder", recordings},
+                         {"source", surrogate ? "surrogate" : "experiment"},
+                         {"scale", {{"force", onto.force}, {"vertical", onto.vertical}, {"horizontal", onto.horizontal}}}};
+    write_atomically(out, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << doc.dump(2) << "\n"; });
+    if (!report.empty())
+      write_atomically(report, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << provenance.str() << d.markdown(); });
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "diagnose: error: %s\n", e.what());

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "ballast/atomic_file.h"
@@ -59,8 +60,18 @@ nlohmann::json BenchmarkResult::to_json() const {
 }
 
 BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& settings) {
+  // Every case's plant and every candidate is checked before the first simulation, so that a typo in
+  // the last case does not cost the runs of the others.
+  for (const ConcealedCase& c : settings.cases)
+    if (!c.mechanism.empty()) {
+      dem::ModelVariant planted = settings.base;
+      dem::apply_mechanisms(planted, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
+    }
+  for (const std::string& name : settings.diagnosis.mechanisms) dem::find_mechanism(name);
   BenchmarkResult out;
-  for (const ConcealedCase& c : settings.cases) {
+  for (std::size_t k = 0; k < settings.cases.size(); ++k) {
+    const ConcealedCase& c = settings.cases[k];
+    std::cerr << "blind-benchmark: case " << k + 1 << " of " << settings.cases.size() << ", '" << c.name << "'\n";
     const auto started = std::chrono::steady_clock::now();
     const std::filesystem::path dir = settings.work / c.name;
     {

@@ -1,7 +1,10 @@
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "ballast/dem/geometry/specimen_cloud.h"
@@ -102,8 +105,15 @@ Recording VariantRunner::run(const dem::ModelVariant& v, const TestRequest& r, c
   dem::RigSetup setup = dem::rig_setup(study_, v.ballast, v.law, v.law_options);
   setup.plate_tilt_compliance = v.plate_tilt_compliance;
   dem::RiggedTest rig = dem::rig_test(specimen(r.seed), setup);
+  const auto started = std::chrono::steady_clock::now();
   Recording rec = dem::run_test(std::move(rig), plan, {}).recording;
   ++simulations_;
+  // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
+  std::cerr << "  simulation " << simulations_ << " (" << hits_ << " from the cache): "
+            << (r.kind == TestKind::compression ? "compression" : "shear") << ", seed " << r.seed << ", "
+            << std::fixed << std::setprecision(1)
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
+            << std::defaultfloat;
   rec.meta.source = Source::simulation;
   rec.meta.ballast = v.ballast.name;
   rec.meta.test_kind = r.kind;

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Discrepancy diagnosis: locate the mismatch between a model and recordings by test phase, in "
                "units of the recordings' repeat scatter; rank the catalogue's mechanisms; refit the best."};
   std::string config = "config/paper.json", profile, patch_file, model, recordings, out, report, steps_file;
-  std::string cache = "results/diagnosis-cache", recordings_scale = "profile";
+  std::string cache = "results/diagnosis-cache", recordings_scale = "profile", ballast, tests = "all";
   std::vector<std::uint64_t> seeds = {1, 2, 3};
   std::vector<std::string> mechanisms;
   bool no_refit = false;
@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
   app.add_option("--patch", patch_file, "JSON merge patch over the profile");
   app.add_option("--model", model, "the study's model to diagnose (e.g. calcite_hm)")->required();
   app.add_option("--recordings", recordings, "folder of .h5 recordings (parse-recordings output)")->required();
+  app.add_option("--ballast", ballast, "read only this ballast's recordings (default: the folder must hold one)");
+  app.add_option("--tests", tests, "compression | all: which of the recorded tests to diagnose")
+      ->check(CLI::IsMember({"compression", "all"}))
+      ->capture_default_str();
   app.add_option("--seeds", seeds, "specimen seeds of the simulations")->capture_default_str();
   app.add_option("--mechanisms", mechanisms, "candidates (default: every registered one that applies)");
   app.add_option("--steps", steps_file, "JSON of sensitivity steps per mechanism, e.g. {\"frame_compliance\": {\"compliance\": 1e-7}}");
@@ -56,7 +60,13 @@ int main(int argc, char** argv) {
       if (!in) throw ConfigError(steps_file + ": cannot open");
       s.steps = nlohmann::json::parse(in);
     }
-    std::vector<Recording> measured = read_recordings(recordings);
+    std::vector<Recording> measured;
+    for (Recording& r : read_recordings(recordings))
+      if ((ballast.empty() || r.meta.ballast == ballast) && (tests == "all" || r.meta.test_kind == TestKind::compression))
+        measured.push_back(std::move(r));
+    if (measured.empty())
+      throw ConfigError(recordings + ": no recordings" + (ballast.empty() ? "" : " of ballast '" + ballast + "'") +
+                        (tests == "all" ? "" : " of the compression test"));
     const ComparisonScale onto = recordings_scale == "profile" ? analysis::inverse(study.comparison) : ComparisonScale{};
     bool surrogate = false;
     for (Recording& r : measured) {

@@ -135,9 +135,14 @@ Score score(const Diagnosis& d, const nlohmann::json& truth) {
     s.error_reduction = 1.0 - d.errors_after->total() / d.errors_before.total();
   s.pass = s.ranked_first && s.parameter_error && *s.parameter_error <= 0.25 && s.error_reduction &&
            *s.error_reduction >= 0.5;
-  why << "planted " << planted << ": "
-      << (s.ranked_first ? "ranked first" : "not ranked first (" + (d.ranking.candidates.empty() ? std::string("none")
-                                                                     : d.ranking.candidates.front().mechanism) + ")");
+  const std::string leader = d.ranking.candidates.empty() ? std::string("none") : d.ranking.candidates.front().mechanism;
+  why << "planted " << planted << ": ";
+  if (s.ranked_first)
+    why << "ranked first";
+  else if (!d.ranking.finding)
+    why << "no finding (" << d.ranking.reason << "; the ranking leads with " << leader << ")";
+  else
+    why << "not ranked first (" << leader << ")";
   if (s.parameter_error) why << ", main parameter off by " << 100 * *s.parameter_error << " %";
   if (s.error_reduction) why << ", Eq. 1 error reduced by " << 100 * *s.error_reduction << " %";
   s.summary = why.str();

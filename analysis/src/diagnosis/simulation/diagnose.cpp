@@ -31,13 +31,13 @@ std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings) {
 
 std::vector<Recording> simulate(VariantRunner& runner, const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
                                 const std::vector<std::uint64_t>& seeds) {
-  std::vector<Recording> out;
+  std::vector<TestRequest> requests;
   for (TestRequest t : tests)
     for (std::uint64_t seed : seeds) {
       t.seed = seed;
-      out.push_back(runner.run(v, t));
+      requests.push_back(t);
     }
-  return out;
+  return runner.run_all(v, requests);
 }
 
 std::vector<Recording> of_kind(const std::vector<Recording>& all, TestKind kind, double load) {

@@ -1,5 +1,6 @@
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -76,56 +77,94 @@ const dem::Simulation& VariantRunner::specimen(std::uint64_t seed) {
 Recording VariantRunner::run(const dem::ModelVariant& v, const TestRequest& r) { return run(v, r, study_); }
 
 Recording VariantRunner::run(const dem::ModelVariant& v, const TestRequest& r, const Study& programme) {
-  const dem::TestPlan plan =
-      r.kind == TestKind::compression ? dem::compression_plan(programme) : dem::shear_plan(programme, r.normal_load);
-  // The frame's deflection is added after the run (frame_deflection.h): variants that differ only in
-  // it share one simulation.
-  dem::ModelVariant specimen_side = v;
-  specimen_side.frame_compliance = 0;
-  const nlohmann::json key = {{"variant", specimen_side.to_json()}, {"plan", plan.to_json()},
-                              {"specimen", specimen_model_}, {"recipe", study_.resolved["specimen"]},
-                              {"seed", r.seed},              {"code", code_version()}};
-  const std::string hash = hash_of(key.dump());
-  if (auto found = memo_.find(hash); found != memo_.end() && found->second.meta.parameters == key) {
-    ++hits_;
-    Recording rec = found->second;
-    dem::add_frame_deflection(rec, v.frame_compliance);
-    return rec;
-  }
-  const std::filesystem::path file = cache_.empty() ? "" : cache_ / ("run-" + hash + ".h5");
-  if (!file.empty() && std::filesystem::exists(file)) {
-    Recording cached = read_hdf5(file);
-    if (cached.meta.parameters == key) {
+  return run_all({{v, r, &programme}}).front();
+}
+
+std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& requests) {
+  std::vector<Job> jobs;
+  for (const TestRequest& r : requests) jobs.push_back({v, r, &study_});
+  return run_all(jobs);
+}
+
+std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
+  const std::size_t n = jobs.size();
+  std::vector<Recording> out(n);
+  std::vector<nlohmann::json> keys(n);
+  std::vector<std::string> hashes(n);
+  std::vector<std::size_t> misses;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Job& job = jobs[k];
+    const dem::TestPlan plan = job.request.kind == TestKind::compression
+                                   ? dem::compression_plan(*job.programme)
+                                   : dem::shear_plan(*job.programme, job.request.normal_load);
+    // The frame's deflection is added after the run (frame_deflection.h): variants that differ only
+    // in it share one simulation.
+    dem::ModelVariant specimen_side = job.variant;
+    specimen_side.frame_compliance = 0;
+    keys[k] = {{"variant", specimen_side.to_json()}, {"plan", plan.to_json()},
+               {"specimen", specimen_model_},        {"recipe", study_.resolved["specimen"]},
+               {"seed", job.request.seed},           {"code", code_version()}};
+    hashes[k] = hash_of(keys[k].dump());
+    if (const std::optional<Recording> found = cached(hashes[k], keys[k])) {
+      out[k] = *found;
       ++hits_;
-      memo_[hash] = cached;
-      dem::add_frame_deflection(cached, v.frame_compliance);
-      return cached;
+    } else if (std::find(hashes.begin(), hashes.begin() + static_cast<std::ptrdiff_t>(k), hashes[k]) ==
+               hashes.begin() + static_cast<std::ptrdiff_t>(k)) {
+      misses.push_back(k);
+      specimen(job.request.seed);  // made here, one at a time: the parallel runs below only read them
     }
   }
-  dem::RigSetup setup = dem::rig_setup(study_, v.ballast, v.law, v.law_options);
-  setup.plate_tilt_compliance = v.plate_tilt_compliance;
-  dem::RiggedTest rig = dem::rig_test(specimen(r.seed), setup);
-  const auto started = std::chrono::steady_clock::now();
-  Recording rec = dem::run_test(std::move(rig), plan, {}).recording;
-  ++simulations_;
-  // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
-  std::cerr << "  simulation " << simulations_ << " (" << hits_ << " from the cache): "
-            << (r.kind == TestKind::compression ? "compression" : "shear") << ", seed " << r.seed << ", "
-            << std::fixed << std::setprecision(1)
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
-            << std::defaultfloat;
-  rec.meta.source = Source::simulation;
-  rec.meta.ballast = v.ballast.name;
-  rec.meta.test_kind = r.kind;
-  rec.meta.normal_load = r.normal_load;
-  rec.meta.repeat = static_cast<int>(r.seed);
-  rec.meta.seed = r.seed;
-  rec.meta.parameters = key;
-  rec.meta.code_version = code_version();
-  if (!file.empty()) write_hdf5(rec, file);
-  memo_[hash] = rec;
-  dem::add_frame_deflection(rec, v.frame_compliance);
-  return rec;
+  // The runs are independent: one per thread (each engine then runs on one thread, as OpenMP does
+  // not nest), which on small specimens is faster than threads inside one run. Results do not
+  // depend on the number of threads.
+  const auto count = static_cast<std::ptrdiff_t>(misses.size());
+#pragma omp parallel for schedule(dynamic, 1) if (count > 1)
+  for (std::ptrdiff_t m = 0; m < count; ++m) {
+    const std::size_t k = misses[static_cast<std::size_t>(m)];
+    const Job& job = jobs[k];
+    const auto started = std::chrono::steady_clock::now();
+    dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
+    setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
+    const dem::TestPlan plan = job.request.kind == TestKind::compression
+                                   ? dem::compression_plan(*job.programme)
+                                   : dem::shear_plan(*job.programme, job.request.normal_load);
+    Recording rec = dem::run_test(dem::rig_test(specimens_.at(job.request.seed), setup), plan, {}).recording;
+    rec.meta.source = Source::simulation;
+    rec.meta.ballast = job.variant.ballast.name;
+    rec.meta.test_kind = job.request.kind;
+    rec.meta.normal_load = job.request.normal_load;
+    rec.meta.repeat = static_cast<int>(job.request.seed);
+    rec.meta.seed = job.request.seed;
+    rec.meta.parameters = keys[k];
+    rec.meta.code_version = code_version();
+    out[k] = std::move(rec);
+    // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
+#pragma omp critical(variant_runner_progress)
+    std::cerr << "  simulation " << ++simulations_ << " (" << hits_ << " from the cache): "
+              << (job.request.kind == TestKind::compression ? "compression" : "shear") << ", seed "
+              << job.request.seed << ", " << std::fixed << std::setprecision(1)
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
+              << std::defaultfloat;
+  }
+  for (std::size_t k : misses) {
+    if (!cache_.empty()) write_hdf5(out[k], cache_ / ("run-" + hashes[k] + ".h5"));
+    memo_[hashes[k]] = out[k];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (out[k].meta.parameters.is_null()) out[k] = memo_.at(hashes[k]);  // a repeat of an earlier job in the batch
+    dem::add_frame_deflection(out[k], jobs[k].variant.frame_compliance);
+  }
+  return out;
+}
+
+std::optional<Recording> VariantRunner::cached(const std::string& hash, const nlohmann::json& key) {
+  if (auto found = memo_.find(hash); found != memo_.end() && found->second.meta.parameters == key) return found->second;
+  const std::filesystem::path file = cache_.empty() ? "" : cache_ / ("run-" + hash + ".h5");
+  if (file.empty() || !std::filesystem::exists(file)) return std::nullopt;
+  Recording r = read_hdf5(file);
+  if (r.meta.parameters != key) return std::nullopt;
+  memo_[hash] = r;
+  return r;
 }
 
 }  // namespace ballast::analysis::diagnosis

@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "ballast/config.h"
 #include "ballast/dem/mechanisms/mechanism.h"
@@ -34,12 +36,23 @@ class VariantRunner {
   // The same under a load programme of its own (the concealed generator's jittered one).
   Recording run(const dem::ModelVariant& v, const TestRequest& r, const Study& programme);
 
+  // A batch: what the caches do not hold runs in parallel, one simulation per thread; the results
+  // come back in the jobs' order and equal those of one run() each.
+  struct Job {
+    dem::ModelVariant variant;
+    TestRequest request;
+    const Study* programme;  // the load programme (the study's own, or a jittered copy)
+  };
+  std::vector<Recording> run_all(const std::vector<Job>& jobs);
+  std::vector<Recording> run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& requests);
+
   const Study& study() const { return study_; }
   int simulations() const { return simulations_; }  // run, not read from the cache
   int cache_hits() const { return hits_; }
 
  private:
   const dem::Simulation& specimen(std::uint64_t seed);
+  std::optional<Recording> cached(const std::string& hash, const nlohmann::json& key);
 
   Study study_;
   std::string specimen_model_;

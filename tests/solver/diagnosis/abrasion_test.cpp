@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ballast/dem/modifiers/abrasion.h"
-#include "ballast/dem/simulation.h"
+#include "held_sphere.h"
 
 namespace ballast::dem {
 namespace {
@@ -18,25 +18,14 @@ struct Dragged {
   bool sliding;
 };
 
-// A calcite sphere (config/paper.json's CDM set) held 20 um into the floor, where it yields, then
-// moved along x at 10 mm/s; the window starts after 0.1 ms, when the contact slides, and lasts
-// 0.05 ms (a yielded contact is so thin that a few percent of wear unload it).
+// The held sphere of held_sphere.h, moved along x at 10 mm/s; the window starts after 0.1 ms, when
+// the contact slides, and lasts 0.05 ms (a yielded contact is so thin that a few percent of wear
+// unload it).
 Dragged drag(const nlohmann::json& options) {
-  Simulation sim("cdm", options);
-  Material rock{"calcite", 60e9, 0.2, 0.45, 2822.2, 600e6, 0.0154, 0, 0};
-  Material steel{"steel", 200e9, 0.28, 0.2, 7833.34, std::nullopt, std::nullopt, 0, 0};
-  const auto rock_id = sim.add_material(rock), steel_id = sim.add_material(steel);
-  Wall floor;
-  floor.material = steel_id;
-  floor.group = sim.add_wall_group("floor");
-  sim.add_wall(floor);
-  BodyMotion held;
-  held.dynamic = false;
-  const double radius = 5e-3;
-  const auto id = sim.add_sphere(Vec3(0, 0, radius - 20e-6), radius, rock_id, held);
-  sim.set_time_step(0.5 * sim.stable_time_step().limit);
+  testing::HeldSphere h = testing::held_sphere_on_floor("cdm", options);
+  Simulation& sim = h.sim;
   sim.run(10);
-  sim.set_velocity(id, Vec3(0.01, 0, 0));
+  sim.set_velocity(h.sphere, Vec3(0.01, 0, 0));
   sim.run(static_cast<std::uint64_t>(1e-4 / sim.time_step()));
   Dragged d{};
   d.sliding = sim.wall_pairs().state[0].sliding;

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "ballast/dem/mechanisms/creeping_damage.h"
-#include "ballast/dem/simulation.h"
+#include "held_sphere.h"
 
 namespace ballast::dem {
 namespace {
@@ -27,23 +27,11 @@ TEST(DiagnosisCreep, RadiusGrowsAtTheRateOfTheClosedForm) {
   EXPECT_EQ(crept_radius(elastic, r, at_yield, 1, p), r);
 }
 
-// A sphere held (not dynamic) in a fixed overlap with the floor.
+// The held sphere of held_sphere.h: its contact's overlap stays fixed.
 double floor_force_after(const std::string& law, const nlohmann::json& options, double seconds) {
-  Simulation sim(law, options);
-  Material rock{"calcite", 60e9, 0.2, 0.45, 2822.2, 600e6, 0.0154, 0, 0};
-  Material steel{"steel", 200e9, 0.28, 0.2, 7833.34, std::nullopt, std::nullopt, 0, 0};
-  const auto rock_id = sim.add_material(rock), steel_id = sim.add_material(steel);
-  Wall floor;
-  floor.material = steel_id;
-  floor.group = sim.add_wall_group("floor");
-  sim.add_wall(floor);
-  BodyMotion held;
-  held.dynamic = false;
-  const double radius = 5e-3;
-  sim.add_sphere(Vec3(0, 0, radius - 20e-6), radius, rock_id, held);
-  sim.set_time_step(0.5 * sim.stable_time_step().limit);
-  sim.run(static_cast<std::uint64_t>(std::ceil(seconds / sim.time_step())));
-  return sim.wall_group(floor.group).force.norm();
+  testing::HeldSphere h = testing::held_sphere_on_floor(law, options);
+  h.sim.run(static_cast<std::uint64_t>(std::ceil(seconds / h.sim.time_step())));
+  return h.sim.wall_group(h.floor).force.norm();
 }
 
 TEST(DiagnosisCreep, AHeldYieldedContactRelaxesOnlyWithCreep) {

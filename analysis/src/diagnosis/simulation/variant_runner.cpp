@@ -1,12 +1,16 @@
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "ballast/dem/geometry/specimen_cloud.h"
 #include "ballast/dem/mechanisms/frame_deflection.h"
@@ -15,6 +19,8 @@
 #include "ballast/dem/protocols/test_run.h"
 #include "ballast/dem/specimen/make_specimen.h"
 #include "ballast/version.h"
+
+#include <omp.h>
 
 namespace ballast::analysis::diagnosis {
 namespace {
@@ -114,38 +120,55 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
       specimen(job.request.seed);  // made here, one at a time: the parallel runs below only read them
     }
   }
-  // The runs are independent: one per thread (each engine then runs on one thread, as OpenMP does
-  // not nest), which on small specimens is faster than threads inside one run. Results do not
-  // depend on the number of threads.
-  const auto count = static_cast<std::ptrdiff_t>(misses.size());
-#pragma omp parallel for schedule(dynamic, 1) if (count > 1)
-  for (std::ptrdiff_t m = 0; m < count; ++m) {
-    const std::size_t k = misses[static_cast<std::size_t>(m)];
-    const Job& job = jobs[k];
-    const auto started = std::chrono::steady_clock::now();
-    dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
-    setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
-    const dem::TestPlan plan = job.request.kind == TestKind::compression
-                                   ? dem::compression_plan(*job.programme)
-                                   : dem::shear_plan(*job.programme, job.request.normal_load);
-    Recording rec = dem::run_test(dem::rig_test(specimens_.at(job.request.seed), setup), plan, {}).recording;
-    rec.meta.source = Source::simulation;
-    rec.meta.ballast = job.variant.ballast.name;
-    rec.meta.test_kind = job.request.kind;
-    rec.meta.normal_load = job.request.normal_load;
-    rec.meta.repeat = static_cast<int>(job.request.seed);
-    rec.meta.seed = job.request.seed;
-    rec.meta.parameters = keys[k];
-    rec.meta.code_version = code_version();
-    out[k] = std::move(rec);
-    // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
-#pragma omp critical(variant_runner_progress)
-    std::cerr << "  simulation " << ++simulations_ << " (" << hits_ << " from the cache): "
-              << (job.request.kind == TestKind::compression ? "compression" : "shear") << ", seed "
-              << job.request.seed << ", " << std::fixed << std::setprecision(1)
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
-              << std::defaultfloat;
-  }
+  // The runs are independent: one per thread, each engine on one OpenMP thread of its own. Plain
+  // threads, not an OpenMP loop: inside one, every parallel region of the engine opens a nested team,
+  // and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
+  std::vector<std::exception_ptr> failed(misses.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex progress;
+  const auto work = [&] {
+    omp_set_num_threads(1);
+    for (std::size_t m; (m = next++) < misses.size();) {
+      try {
+        const std::size_t k = misses[m];
+        const Job& job = jobs[k];
+        const auto started = std::chrono::steady_clock::now();
+        dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
+        setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
+        const dem::TestPlan plan = job.request.kind == TestKind::compression
+                                       ? dem::compression_plan(*job.programme)
+                                       : dem::shear_plan(*job.programme, job.request.normal_load);
+        Recording rec = dem::run_test(dem::rig_test(specimens_.at(job.request.seed), setup), plan, {}).recording;
+        rec.meta.source = Source::simulation;
+        rec.meta.ballast = job.variant.ballast.name;
+        rec.meta.test_kind = job.request.kind;
+        rec.meta.normal_load = job.request.normal_load;
+        rec.meta.repeat = static_cast<int>(job.request.seed);
+        rec.meta.seed = job.request.seed;
+        rec.meta.parameters = keys[k];
+        rec.meta.code_version = code_version();
+        out[k] = std::move(rec);
+        // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
+        const std::lock_guard<std::mutex> lock(progress);
+        std::cerr << "  simulation " << ++simulations_ << " (" << hits_ << " from the cache): "
+                  << (job.request.kind == TestKind::compression ? "compression" : "shear") << ", seed "
+                  << job.request.seed << ", " << std::fixed << std::setprecision(1)
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
+                  << std::defaultfloat;
+      } catch (...) {
+        failed[m] = std::current_exception();
+      }
+    }
+  };
+  const int threads_before = omp_get_max_threads();
+  const std::size_t threads = std::min(misses.size(), static_cast<std::size_t>(threads_before));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  omp_set_num_threads(threads_before);
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
   for (std::size_t k : misses) {
     if (!cache_.empty()) write_hdf5(out[k], cache_ / ("run-" + hashes[k] + ".h5"));
     memo_[hashes[k]] = out[k];

@@ -1,0 +1,37 @@
+// The diagnosis's forward runs: a batch simulated in parallel (VariantRunner::run_all, one engine
+// per thread) must give, sample for sample, what one run at a time gives. Engines share a process
+// there, so any state they share would show here; and an earlier version of run_all that ran the
+// batch in an OpenMP loop gave the quick profile's Hertz-Mindlin compression an initial path of
+// 44 mm instead of 1 mm, found only by its numbers. On the tiny box (analysis/diagnosis/tiny-profile.json).
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
+
+namespace ballast::analysis::diagnosis {
+namespace {
+
+TEST(DiagnosisVariantRunner, ABatchInParallelEqualsOneRunAtATime) {
+  const std::string src = BALLAST_SOURCE_DIR;
+  std::ifstream patch(src + "/analysis/diagnosis/tiny-profile.json");
+  const Study study = load_study_patched(src + "/config/paper.json", "quick", nlohmann::json::parse(patch));
+  const dem::ModelVariant v = model_variant(study, "calcite_cdm");
+  const std::vector<TestRequest> requests = {{TestKind::compression, 0, 1}, {TestKind::compression, 0, 2},
+                                             {TestKind::shear, study.shear.normal_loads.front(), 1}};
+  VariantRunner batch_runner(study, "calcite_cdm", "");
+  const std::vector<Recording> batch = batch_runner.run_all(v, requests);
+  ASSERT_EQ(batch.size(), requests.size());
+  EXPECT_EQ(batch_runner.simulations(), 3);
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    VariantRunner alone(study, "calcite_cdm", "");
+    const Recording r = alone.run(v, requests[k]);
+    for (const char* c : {channel::normal_force, channel::vertical_path}) {
+      ASSERT_EQ(r.values(c).size(), batch[k].values(c).size()) << k << " " << c;
+      EXPECT_EQ(r.values(c), batch[k].values(c)) << k << " " << c;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ballast::analysis::diagnosis

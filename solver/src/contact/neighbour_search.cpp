@@ -76,8 +76,11 @@ std::vector<Candidate> sphere_candidates(const Spheres& s, const Grid& g, double
   std::vector<std::vector<Candidate>> parts(threads);
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
-    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
+    // The team may be smaller than asked for (inside another parallel region it is one thread):
+    // the ranges follow the team that runs, or spheres would go unlisted.
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = n * t / team, end = n * (t + 1) / team;
     std::vector<Candidate>& out = parts[t];
     std::vector<std::uint32_t> row;
     for (std::size_t i = begin; i < end; ++i) {

@@ -53,6 +53,25 @@ TEST(SolverDeterminism, OneAndTwoThreadsGiveTheSameBits) {
   expect_identical(two, again);
 }
 
+// A run inside another parallel region (the diagnosis runs several engines at once) gets teams of
+// one thread however many it asks for; the neighbour search once split its spheres by the count it
+// asked for, so half of them went unlisted and a quick-profile specimen collapsed under the plate.
+TEST(SolverDeterminism, ARunInsideAnotherParallelRegionGivesTheSameBits) {
+  const ParallelThresholds saved_thresholds = parallel_thresholds();
+  parallel_thresholds() = ParallelThresholds{0, 0};
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(2);
+  Simulation alone = testing::shaking_pile(1e-3);
+  run_counting(alone, 500);
+  Simulation nested = testing::shaking_pile(1e-3);
+#pragma omp parallel num_threads(2)
+#pragma omp single
+  run_counting(nested, 500);
+  omp_set_num_threads(saved);
+  parallel_thresholds() = saved_thresholds;
+  expect_identical(alone, nested);
+}
+
 TEST(SolverDeterminism, ListRebuildsDoNotChangeTheRun) {
   // A skin of 2 um forces frequent rebuilds, one of 3 mm almost none: history carried
   // over at every rebuild gives the same bits.

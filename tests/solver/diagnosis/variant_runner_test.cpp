@@ -1,8 +1,10 @@
 // The diagnosis's forward runs: a batch simulated in parallel (VariantRunner::run_all, one engine
 // per thread) must give, sample for sample, what one run at a time gives. Engines share a process
-// there, so any state they share would show here; and an earlier version of run_all that ran the
-// batch in an OpenMP loop gave the quick profile's Hertz-Mindlin compression an initial path of
-// 44 mm instead of 1 mm, found only by its numbers. On the tiny box (analysis/diagnosis/tiny-profile.json).
+// there, so any state they share would show here. (An earlier run_all ran the batch in an OpenMP
+// loop; in it the neighbour search listed half the spheres, and a quick-profile Hertz-Mindlin
+// compression showed an initial path of 44 mm instead of 1 mm. That bug is covered where it was,
+// by SolverDeterminism; this tiny box lies below the engine's parallel thresholds.) On the tiny box
+// of analysis/diagnosis/tiny-profile.json.
 #include <fstream>
 
 #include <gtest/gtest.h>

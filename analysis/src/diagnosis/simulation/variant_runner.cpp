@@ -123,6 +123,8 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
   // The runs are independent: one per thread, each engine on one OpenMP thread of its own. Plain
   // threads, not an OpenMP loop: inside one, every parallel region of the engine opens a nested team,
   // and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
+  // (Those two runs were also wrong, which is how the neighbour search's reliance on getting the
+  // threads it asked for was found: SolverDeterminism.ARunInsideAnotherParallelRegion...)
   std::vector<std::exception_ptr> failed(misses.size());
   std::atomic<std::size_t> next{0};
   std::mutex progress;

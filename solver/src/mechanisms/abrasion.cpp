@@ -1,5 +1,5 @@
 // Abrasion and edge breakage of sliding contacts (the law modifier of modifiers/abrasion.h).
-#include "ballast/dem/mechanisms/mechanism.h"
+#include "ballast/dem/mechanisms/cdm_variant.h"
 
 namespace ballast::dem {
 namespace {
@@ -17,7 +17,7 @@ class Abrasion final : public Mechanism {
            "where the sliding contacts carry most; in compression, where few contacts slide, the "
            "cycles hardly change. Parameter: wear_length (m; shorter is stronger).";
   }
-  bool applicable(const ModelVariant& v) const override { return v.ballast.sigma_max.has_value(); }
+  bool applicable(const ModelVariant& v) const override { return has_damage(v); }
   std::vector<MechanismParameter> parameters(const ModelVariant&) const override {
     // Typical: 10 mm, a sliding contact's radius grows by two thirds over a 5 mm shear path; a
     // wear length of the order of the stones' own size.
@@ -25,9 +25,7 @@ class Abrasion final : public Mechanism {
   }
   void apply(ModelVariant& v, std::span<const double> values) const override {
     check_range(name(), parameters(v)[0], values[0]);
-    if (!applicable(v))
-      throw ConfigError("abrasion wears the CDM's contacts: the ballast '" + v.ballast.name +
-                        "' has no sigma_max (switch on contact_yielding first)");
+    require_damage(v, "abrasion wears the CDM's contacts");
     v.law_options["abrasion"] = {{"wear_length", values[0]}};
   }
 };

@@ -16,6 +16,13 @@ void switch_to_cdm(ModelVariant& v) {
   v.law_options = kept;
 }
 
+bool has_damage(const ModelVariant& v) { return v.ballast.sigma_max.has_value(); }
+
+void require_damage(const ModelVariant& v, const std::string& what) {
+  if (!has_damage(v))
+    throw ConfigError(what + ": the ballast '" + v.ballast.name + "' has no sigma_max (switch on contact_yielding first)");
+}
+
 double unreachable_sigma_max(const Material& ballast) {
   return 0.9 * ballast.young / (2.0 * (1.0 - ballast.poisson * ballast.poisson));
 }

@@ -16,16 +16,14 @@ class ContactCreep final : public Mechanism {
            "while the slopes of the loading and unloading branches stay as they were. Parameter: "
            "creep_time (simulated seconds; shorter is stronger).";
   }
-  bool applicable(const ModelVariant& v) const override { return v.ballast.sigma_max.has_value(); }
+  bool applicable(const ModelVariant& v) const override { return has_damage(v); }
   std::vector<MechanismParameter> parameters(const ModelVariant&) const override {
     // Typical: a damaged contact's radius grows by a tenth of a percent per millisecond at its strength.
     return {{"creep_time", "time", 1.0, 1e-3, 1e3, -1.0}};
   }
   void apply(ModelVariant& v, std::span<const double> values) const override {
     check_range(name(), parameters(v)[0], values[0]);
-    if (!applicable(v))
-      throw ConfigError("contact creep acts on the CDM's damaged contacts: the ballast '" + v.ballast.name +
-                        "' has no sigma_max (switch on contact_yielding first)");
+    require_damage(v, "contact creep acts on the CDM's damaged contacts");
     v.law = "cdm_creep";
     v.law_options["creep_time"] = values[0];
   }

@@ -11,4 +11,9 @@ void switch_to_cdm(ModelVariant& v);
 // then behaves as Hertz-Mindlin with Mindlin's G*, which is what friction-only variants need.
 double unreachable_sigma_max(const Material& ballast);
 
+// Mechanisms that change damaged contacts (creep, abrasion) need a ballast that yields.
+bool has_damage(const ModelVariant& v);
+// Throws ConfigError "<what>: the ballast '<name>' has no sigma_max (switch on contact_yielding first)".
+void require_damage(const ModelVariant& v, const std::string& what);
+
 }  // namespace ballast::dem

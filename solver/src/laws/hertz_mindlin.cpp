@@ -10,11 +10,7 @@ namespace ballast::dem {
 HertzMindlin::Params HertzMindlin::parse(const nlohmann::json& j, const std::string& where) {
   Params p;
   if (j.is_null()) return p;
-  if (!j.is_object()) throw ConfigError(where + ": expected an object for the 'hertz_mindlin' law options");
-  for (const auto& [key, value] : j.items()) {
-    if (key != "law" && key != "betan" && key != "betas" && key != "en" && key.rfind('_', 0) != 0)
-      throw ConfigError(where + "." + key + ": unknown option of 'hertz_mindlin' (known: betan, betas, en)");
-  }
+  check_options(j, "hertz_mindlin", {"betan", "betas", "en"}, where);
   if (j.contains("en") && (j.contains("betan") || j.contains("betas")))
     throw ConfigError(where + ": give either en or betan/betas, not both (YADE refuses the same)");
   if (j.contains("en")) {

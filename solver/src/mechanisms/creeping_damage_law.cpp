@@ -5,6 +5,7 @@
 
 #include "ballast/dem/contact/force_loop.h"
 #include "ballast/dem/law_registry.h"
+#include "ballast/dem/laws/law_options.h"
 #include "ballast/dem/laws/cdm.h"
 
 namespace ballast::dem {
@@ -50,10 +51,7 @@ std::unique_ptr<ForceLoop> make_creeping_damage(const nlohmann::json& j, const s
 }  // namespace
 
 CreepParams parse_creep(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw ConfigError(where + ": expected an object for the 'cdm_creep' law options");
-  for (const auto& [key, value] : j.items())
-    if (key != "law" && key != "creep_time" && key != "creep_exponent" && key.rfind('_', 0) != 0)
-      throw ConfigError(where + "." + key + ": unknown option of 'cdm_creep' (known: creep_time, creep_exponent)");
+  check_options(j, "cdm_creep", {"creep_time", "creep_exponent"}, where);
   if (!j.contains("creep_time")) throw ConfigError(where + ".creep_time: required by the 'cdm_creep' law");
   CreepParams p;
   p.creep_time = parse_quantity(j.at("creep_time"), "time", where + ".creep_time");

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ballast/dem/law_registry.h"
+#include "ballast/dem/laws/law_options.h"
 #include "ballast/dem/modifiers/modifier_loop.h"
 
 namespace ballast::dem {
@@ -61,10 +62,7 @@ std::unique_ptr<ForceLoop> wrap(std::unique_ptr<ForceLoop> base, const nlohmann:
 }  // namespace
 
 AbrasionParams parse_abrasion(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw ConfigError(where + ": expected an object {\"wear_length\": \"10 mm\"}");
-  for (const auto& [key, value] : j.items())
-    if (key != "wear_length" && key.rfind('_', 0) != 0)
-      throw ConfigError(where + "." + key + ": unknown option of 'abrasion' (known: wear_length)");
+  check_options(j, "abrasion", {"wear_length"}, where);
   if (!j.contains("wear_length")) throw ConfigError(where + ".wear_length: required by 'abrasion'");
   AbrasionParams p{parse_quantity(j.at("wear_length"), "length", where + ".wear_length")};
   if (!(p.wear_length > 0)) throw ConfigError(where + ".wear_length: must be > 0");

@@ -64,10 +64,7 @@ std::unique_ptr<ForceLoop> wrap(std::unique_ptr<ForceLoop> base, const nlohmann:
 }  // namespace
 
 RollingParams parse_rolling(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw ConfigError(where + ": expected an object {\"coefficient\": mu_r}");
-  for (const auto& [key, value] : j.items())
-    if (key != "coefficient" && key != "stiffness_factor" && key.rfind('_', 0) != 0)
-      throw ConfigError(where + "." + key + ": unknown option of 'rolling_resistance' (known: coefficient, stiffness_factor)");
+  check_options(j, "rolling_resistance", {"coefficient", "stiffness_factor"}, where);
   if (!j.contains("coefficient")) throw ConfigError(where + ".coefficient: required by 'rolling_resistance'");
   RollingParams p;
   p.coefficient = option_in(j, "coefficient", where, 0, 0.4);

@@ -95,14 +95,16 @@ std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const 
 std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
   const std::size_t n = jobs.size();
   std::vector<Recording> out(n);
+  std::vector<dem::TestPlan> plans;
   std::vector<nlohmann::json> keys(n);
   std::vector<std::string> hashes(n);
   std::vector<std::size_t> misses;
   for (std::size_t k = 0; k < n; ++k) {
     const Job& job = jobs[k];
-    const dem::TestPlan plan = job.request.kind == TestKind::compression
-                                   ? dem::compression_plan(*job.programme)
-                                   : dem::shear_plan(*job.programme, job.request.normal_load);
+    plans.push_back(job.request.kind == TestKind::compression
+                        ? dem::compression_plan(*job.programme)
+                        : dem::shear_plan(*job.programme, job.request.normal_load));
+    const dem::TestPlan& plan = plans.back();
     // The frame's deflection is added after the run (frame_deflection.h): variants that differ only
     // in it share one simulation.
     dem::ModelVariant specimen_side = job.variant;
@@ -137,10 +139,7 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
         const auto started = std::chrono::steady_clock::now();
         dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
         setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
-        const dem::TestPlan plan = job.request.kind == TestKind::compression
-                                       ? dem::compression_plan(*job.programme)
-                                       : dem::shear_plan(*job.programme, job.request.normal_load);
-        Recording rec = dem::run_test(dem::rig_test(specimens_.at(job.request.seed), setup), plan, {}).recording;
+        Recording rec = dem::run_test(dem::rig_test(specimens_.at(job.request.seed), setup), plans[k], {}).recording;
         rec.meta.source = Source::simulation;
         rec.meta.ballast = job.variant.ballast.name;
         rec.meta.test_kind = job.request.kind;

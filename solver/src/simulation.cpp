@@ -343,9 +343,8 @@ void Simulation::integrate() {
           t += sp.row_torque[s];
         }
         for (std::uint32_t q = inc.second_begin[s]; q < inc.second_begin[s + 1]; ++q) {
-          const std::uint32_t p = inc.second_pairs[q];
-          f -= sp.force[p];
-          t += sp.torque_second[p];
+          f -= sp.force_by_second[q];
+          t += sp.torque_by_second[q];
         }
         for (std::uint32_t p = inc.wall_begin[s]; p < inc.wall_begin[s + 1]; ++p) {
           f -= wp.force[p];

@@ -202,6 +202,25 @@ Incidence build_incidence(const PairList& spheres, const PairList& walls, std::s
   return inc;
 }
 
+void order_by_second(PairList& spheres, const Incidence& inc) {
+  const std::size_t n = spheres.size();
+  spheres.second_slot.resize(n);
+  spheres.force_by_second.resize(n);
+  spheres.torque_by_second.resize(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::uint32_t p = inc.second_pairs[q];
+    spheres.second_slot[p] = static_cast<std::uint32_t>(q);
+    spheres.force_by_second[q] = spheres.force[p];
+    spheres.torque_by_second[q] = spheres.torque_second[p];
+  }
+}
+
+void index_lists(NeighbourLists& lists, std::size_t sphere_count) {
+  mark_contacts(lists.spheres);
+  lists.incidence = build_incidence(lists.spheres, lists.walls, sphere_count);
+  order_by_second(lists.spheres, lists.incidence);
+}
+
 void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                    std::span<const WallGroup> groups, double skin, const PairTypeFn& sphere_type,
                    const PairTypeFn& wall_type, NeighbourLists& lists) {
@@ -218,8 +237,7 @@ void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                            [](Candidate a, Candidate b) {
                              return a.second < b.second || (a.second == b.second && a.first < b.first);
                            });
-  mark_contacts(lists.spheres);
-  lists.incidence = build_incidence(lists.spheres, lists.walls, spheres.size());
+  index_lists(lists, spheres.size());
   lists.reference.sphere_position = spheres.position;
   lists.reference.group_displacement.resize(groups.size());
   lists.reference.group_orientation.resize(groups.size());

@@ -325,8 +325,7 @@ struct SnapshotAccess {
       check_index(s.lists_.walls.second, n, "pairs/walls/second", path);
       check_index(s.lists_.spheres.type, s.table_.keys().size(), "pairs/spheres/type", path);
       check_index(s.lists_.walls.type, s.table_.keys().size(), "pairs/walls/type", path);
-      mark_contacts(s.lists_.spheres);
-      s.lists_.incidence = build_incidence(s.lists_.spheres, s.lists_.walls, n);
+      index_lists(s.lists_, n);
       s.lists_.reference.sphere_position = vec3s(f, "neighbours/sphere_position", counts.at("reference"));
       s.lists_dirty_ = meta.at("lists_dirty").get<bool>();
       // A scene changed since its last list build (a wall group added, or never stepped) holds a

@@ -30,7 +30,7 @@ class RollingResistanceLoop final : public ModifierLoop {
         const std::uint32_t i = pl.first[p], j = pl.second[p];
         const Vec3 m = step(ctx, pl, p, s.angular_velocity[i] - s.angular_velocity[j]);
         pl.row_torque[i] += m;
-        pl.torque_second[p] -= m;
+        pl.add_torque_second(p, -m);
       }
     }
   }

@@ -67,6 +67,27 @@ TEST(SolverNeighbourSearch, EveryTouchingPairIsListedBetweenRebuilds) {
   EXPECT_GT(sim.list_builds(), 5u);
 }
 
+// The gather reads each pair's force and torque on its second sphere from the by-second copies; they
+// must hold exactly what the pair's own slots hold, for every pair, across rebuilds and contact ends.
+TEST(SolverNeighbourSearch, TheBySecondCopiesHoldEachPairsForceAndTorque) {
+  Simulation sim = testing::shaking_pile(2e-5);
+  std::size_t touching_seen = 0;
+  for (int k = 0; k < 50; ++k) {
+    sim.run(20);
+    const PairList& pl = sim.sphere_pairs();
+    ASSERT_EQ(pl.second_slot.size(), pl.size());
+    for (std::size_t p = 0; p < pl.size(); ++p) {
+      const std::uint32_t q = pl.second_slot[p];
+      ASSERT_LT(q, pl.size());
+      ASSERT_EQ(pl.force_by_second[q], pl.force[p]) << "pair " << p;
+      ASSERT_EQ(pl.torque_by_second[q], pl.torque_second[p]) << "pair " << p;
+      touching_seen += pl.touching[p];
+    }
+  }
+  EXPECT_GT(touching_seen, 2000u);
+  EXPECT_GT(sim.list_builds(), 3u);
+}
+
 // Rows of 4, 4 and 2 pairs (first = 0, 1, 2); only row 0 touches. At equal counts two threads would
 // split at pair 5, inside row 1, moved to its end (8): 8 of 10 pairs and all the contacts on thread 0.
 // At equal cost (row 0: 4 x 6, rows 1-2: 6 x 1; total 30, half 15) thread 1 starts at row 1 (pair 4).

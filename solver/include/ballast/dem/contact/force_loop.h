@@ -52,6 +52,9 @@ inline void clear_slot(PairList& pl, std::size_t p) {
   pl.torque_second[p].setZero();
   pl.normal_force[p] = 0;
   pl.normal_stiffness[p] = 0;
+  if (pl.second_slot.empty()) return;
+  pl.force_by_second[pl.second_slot[p]].setZero();
+  pl.torque_by_second[pl.second_slot[p]].setZero();
 }
 
 // Relative velocity of body 2 with respect to body 1 (ScGeom::getIncidentVel, avoidGranularRatcheting).
@@ -122,6 +125,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
   const std::size_t n = pl.size();
   pl.row_force.resize(s.size());
   pl.row_torque.resize(s.size());
+  const bool by_second = pl.second_slot.size() == n;  // a list made by hand may have no such order
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs)
   {
     const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
@@ -160,8 +164,13 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
           st.normal = in.normal;
           const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
           const Vec3 nf = in.normal.cross(f);
+          const Vec3 torque_second = (r2 - 0.5 * in.overlap) * nf;
           pl.force[p] = f;
-          pl.torque_second[p] = (r2 - 0.5 * in.overlap) * nf;
+          pl.torque_second[p] = torque_second;
+          if (by_second) {
+            pl.force_by_second[pl.second_slot[p]] = f;
+            pl.torque_by_second[pl.second_slot[p]] = torque_second;
+          }
           pl.normal_force[p] = out.normal_force;
           pl.normal_stiffness[p] = out.kn;
           pl.touching[p] = 1;

@@ -49,4 +49,12 @@ void mark_contacts(PairList& spheres);
 // The incidence of pairs on spheres from lists that are sorted as PairList requires.
 Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t sphere_count);
 
+// Sets the sphere pairs' second_slot from the incidence and copies their force and torque_second
+// into the by-second order (PairList).
+void order_by_second(PairList& spheres, const Incidence& inc);
+
+// Everything derived from the lists and their states: mark_contacts, the incidence, the by-second
+// order. After a build and after a snapshot's lists are read.
+void index_lists(NeighbourLists& lists, std::size_t sphere_count);
+
 }  // namespace ballast::dem

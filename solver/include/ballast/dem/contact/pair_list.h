@@ -36,6 +36,12 @@ struct PairList {
   // benchmark packing's list). Empty cost: split at equal counts. The split never changes a result.
   std::vector<std::uint8_t> touching;
   std::vector<std::uint32_t> cost;
+  // Sphere pairs only: f and torque_second again, at slot second_slot[p] of the order by second
+  // sphere (Incidence::second_pairs), so that the per-sphere gather reads its pairs in sequence
+  // instead of jumping through the list (on dem-bench's packing those jumps were a third of the
+  // gather). The contact pass keeps both copies; zero where the pair does not touch.
+  std::vector<std::uint32_t> second_slot;
+  std::vector<Vec3> force_by_second, torque_by_second;
 
   std::size_t size() const { return first.size(); }
   void resize(std::size_t n) {
@@ -49,6 +55,14 @@ struct PairList {
     normal_stiffness.assign(n, 0.0);
     touching.assign(n, 0);
     cost.clear();
+    second_slot.clear();
+    force_by_second.clear();
+    torque_by_second.clear();
+  }
+  // The torque on `second` of pair p changes: both copies follow (modifiers that add a moment).
+  void add_torque_second(std::size_t p, const Vec3& m) {
+    torque_second[p] += m;
+    if (!second_slot.empty()) torque_by_second[second_slot[p]] += m;
   }
 };
 

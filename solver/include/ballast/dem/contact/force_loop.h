@@ -192,7 +192,10 @@ template <class Law>
 void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const {
   const Spheres& s = ctx.spheres;
   const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
+  // Every listed wall pair computes its gap (no cheap test rejects it, as for sphere pairs), so the
+  // pass is body-sized work. On one thread, dem-bench's 2-thread run spent 5 % of its time in it with
+  // the second thread waiting.
+#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().bodies)
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const PlacedWall& w = ctx.walls[pl.first[p]];
     const std::uint32_t k = pl.second[p];

@@ -88,6 +88,35 @@ TEST(SolverNeighbourSearch, TheBySecondCopiesHoldEachPairsForceAndTorque) {
   EXPECT_GT(sim.list_builds(), 3u);
 }
 
+// The gather reads one row sum per sphere instead of the pairs whose first it is; the contact pass
+// evaluates only the pairs that touch, so the sum of a row whose contacts all ended must still be
+// written (zero), in list order, bit for bit what summing the row's pair forces gives.
+TEST(SolverNeighbourSearch, EachRowSumIsItsPairsForcesSummedInListOrder) {
+  Simulation sim = testing::shaking_pile(2e-5);
+  std::size_t rows_checked = 0, empty_rows_after_contact = 0;
+  std::vector<std::uint8_t> touched_before;
+  for (int k = 0; k < 50; ++k) {
+    sim.run(20);
+    const PairList& pl = sim.sphere_pairs();
+    for (std::size_t p = 0; p < pl.size();) {
+      const std::uint32_t i = pl.first[p];
+      Vec3 sum = Vec3::Zero();
+      bool any = false;
+      for (; p < pl.size() && pl.first[p] == i; ++p) {
+        if (pl.touching[p]) sum += pl.force[p];
+        any = any || pl.touching[p];
+      }
+      ASSERT_EQ(pl.row_force[i], sum) << "row of sphere " << i;
+      ++rows_checked;
+      if (!any && i < touched_before.size() && touched_before[i]) ++empty_rows_after_contact;
+    }
+    touched_before.assign(sim.spheres().size(), 0);
+    for (std::size_t p = 0; p < pl.size(); ++p) touched_before[pl.first[p]] |= pl.touching[p];
+  }
+  EXPECT_GT(rows_checked, 5000u);
+  EXPECT_GT(empty_rows_after_contact, 10u);  // rows that lost their last contact were among them
+}
+
 // Rows of 4, 4 and 2 pairs (first = 0, 1, 2); only row 0 touches. At equal counts two threads would
 // split at pair 5, inside row 1, moved to its end (8): 8 of 10 pairs and all the contacts on thread 0.
 // At equal cost (row 0: 4 x 6, rows 1-2: 6 x 1; total 30, half 15) thread 1 starts at row 1 (pair 4).

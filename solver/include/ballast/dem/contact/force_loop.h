@@ -131,25 +131,55 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
     const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t begin = detail::thread_start(pl, t, threads), end = detail::thread_start(pl, t + 1, threads);
-    Vec3 row_force = Vec3::Zero(), row_torque = Vec3::Zero();
-    for (std::size_t p = begin; p < end; ++p) {
-      const std::uint32_t i = pl.first[p], j = pl.second[p];
-      const Vec3 d = s.position[j] - s.position[i];
-      const double r1 = s.radius[i], r2 = s.radius[j];
-      const double d2 = d.squaredNorm();
+    if (begin < end) {
+      // Rows are summed in list order; a row without a touching pair sums to zero. `row` is the
+      // sphere whose row is being summed; moving on to sphere `next` writes it and zeroes the rows
+      // in between (all of them this thread's, as its pairs are whole rows).
+      Vec3 row_force = Vec3::Zero(), row_torque = Vec3::Zero();
+      std::uint32_t row = pl.first[begin];
+      const auto move_to_row = [&](std::uint32_t next) {
+        pl.row_force[row] = row_force;
+        pl.row_torque[row] = row_torque;
+        row_force.setZero();
+        row_torque.setZero();
+        for (std::uint32_t r = row + 1; r < next; ++r) {
+          pl.row_force[r].setZero();
+          pl.row_torque[r].setZero();
+        }
+        row = next;
+      };
       // Most listed pairs neither touch nor touched: they need no square root and no read of their
-      // history (the factor keeps touching pairs on YADE's exact test).
-      if (pl.touching[p] || d2 <= (r1 + r2) * (r1 + r2) * (1 + 1e-9)) {
-        ContactState& st = pl.state[p];
-        const double dist = std::sqrt(d2);
-        const double overlap = r1 + r2 - dist;
-        if (overlap < 0) {
-          if (in_contact(st)) {  // YADE erases the interaction and its history
-            st = ContactState{};
-            detail::clear_slot(pl, p);
+      // history. Which ones do is found first, for a block of pairs at a time and without a branch
+      // (whether a pair touches is as good as random to the branch predictor), then only those are
+      // evaluated. The factor keeps touching pairs on YADE's exact test.
+      constexpr std::size_t block = 256;
+      std::uint32_t hits[block];
+      for (std::size_t b = begin; b < end; b += block) {
+        const std::size_t e = std::min(end, b + block);
+        std::size_t found = 0;
+        for (std::size_t p = b; p < e; ++p) {
+          const std::uint32_t i = pl.first[p], j = pl.second[p];
+          const double reach = s.radius[i] + s.radius[j];
+          hits[found] = static_cast<std::uint32_t>(p);
+          found += (pl.touching[p] != 0) | ((s.position[j] - s.position[i]).squaredNorm() <= reach * reach * (1 + 1e-9));
+        }
+        for (std::size_t h = 0; h < found; ++h) {
+          const std::size_t p = hits[h];
+          const std::uint32_t i = pl.first[p], j = pl.second[p];
+          if (i != row) move_to_row(i);
+          const Vec3 d = s.position[j] - s.position[i];
+          const double r1 = s.radius[i], r2 = s.radius[j];
+          ContactState& st = pl.state[p];
+          const double dist = std::sqrt(d.squaredNorm());
+          const double overlap = r1 + r2 - dist;
+          if (overlap < 0) {
+            if (in_contact(st)) {  // YADE erases the interaction and its history
+              st = ContactState{};
+              detail::clear_slot(pl, p);
+            }
+            pl.touching[p] = 0;
+            continue;
           }
-          pl.touching[p] = 0;
-        } else {
           // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new
           // contact, yielding exactly at sigma_max) then fall the same way.
           ContactInput in;
@@ -178,12 +208,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
           row_torque += (r1 - 0.5 * in.overlap) * nf;
         }
       }
-      if (p + 1 == end || pl.first[p + 1] != i) {
-        pl.row_force[i] = row_force;
-        pl.row_torque[i] = row_torque;
-        row_force.setZero();
-        row_torque.setZero();
-      }
+      move_to_row(pl.first[end - 1] + 1);
     }
   }
 }

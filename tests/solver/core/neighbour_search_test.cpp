@@ -47,11 +47,20 @@ TEST(SolverNeighbourSearch, ListsExactlyThePairsWithinTheSkin) {
   EXPECT_EQ(as_second, pl.size());
 }
 
-TEST(SolverNeighbourSearch, EveryTouchingPairIsListedBetweenRebuilds) {
+// A shaking pile, looked at every `steps` steps, `samples` times; returns the number of list builds.
+template <class Look>
+std::uint64_t watch_shaking_pile(int samples, int steps, Look look) {
   Simulation sim = testing::shaking_pile(2e-5);
+  for (int k = 0; k < samples; ++k) {
+    sim.run(static_cast<std::uint64_t>(steps));
+    look(sim);
+  }
+  return sim.list_builds();
+}
+
+TEST(SolverNeighbourSearch, EveryTouchingPairIsListedBetweenRebuilds) {
   std::size_t touching_seen = 0;
-  for (int k = 0; k < 100; ++k) {
-    sim.run(10);
+  const std::uint64_t builds = watch_shaking_pile(100, 10, [&](const Simulation& sim) {
     const Spheres& s = sim.spheres();
     std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
     for (std::size_t p = 0; p < sim.sphere_pairs().size(); ++p)
@@ -62,18 +71,16 @@ TEST(SolverNeighbourSearch, EveryTouchingPairIsListedBetweenRebuilds) {
           ++touching_seen;
           ASSERT_EQ(listed.count({i, j}), 1u) << "touching pair " << i << " " << j << " not listed";
         }
-  }
+  });
   EXPECT_GT(touching_seen, 5000u);  // ~100 touching sphere pairs in each of 100 samples
-  EXPECT_GT(sim.list_builds(), 5u);
+  EXPECT_GT(builds, 5u);
 }
 
 // The gather reads each pair's force and torque on its second sphere from the by-second copies; they
 // must hold exactly what the pair's own slots hold, for every pair, across rebuilds and contact ends.
 TEST(SolverNeighbourSearch, TheBySecondCopiesHoldEachPairsForceAndTorque) {
-  Simulation sim = testing::shaking_pile(2e-5);
   std::size_t touching_seen = 0;
-  for (int k = 0; k < 50; ++k) {
-    sim.run(20);
+  const std::uint64_t builds = watch_shaking_pile(50, 20, [&](const Simulation& sim) {
     const PairList& pl = sim.sphere_pairs();
     ASSERT_EQ(pl.second_slot.size(), pl.size());
     for (std::size_t p = 0; p < pl.size(); ++p) {
@@ -83,20 +90,18 @@ TEST(SolverNeighbourSearch, TheBySecondCopiesHoldEachPairsForceAndTorque) {
       ASSERT_EQ(pl.torque_by_second[q], pl.torque_second[p]) << "pair " << p;
       touching_seen += pl.touching[p];
     }
-  }
+  });
   EXPECT_GT(touching_seen, 2000u);
-  EXPECT_GT(sim.list_builds(), 3u);
+  EXPECT_GT(builds, 3u);
 }
 
 // The gather reads one row sum per sphere instead of the pairs whose first it is; the contact pass
 // evaluates only the pairs that touch, so the sum of a row whose contacts all ended must still be
 // written (zero), in list order, bit for bit what summing the row's pair forces gives.
 TEST(SolverNeighbourSearch, EachRowSumIsItsPairsForcesSummedInListOrder) {
-  Simulation sim = testing::shaking_pile(2e-5);
   std::size_t rows_checked = 0, empty_rows_after_contact = 0;
   std::vector<std::uint8_t> touched_before;
-  for (int k = 0; k < 50; ++k) {
-    sim.run(20);
+  watch_shaking_pile(50, 20, [&](const Simulation& sim) {
     const PairList& pl = sim.sphere_pairs();
     for (std::size_t p = 0; p < pl.size();) {
       const std::uint32_t i = pl.first[p];
@@ -112,7 +117,7 @@ TEST(SolverNeighbourSearch, EachRowSumIsItsPairsForcesSummedInListOrder) {
     }
     touched_before.assign(sim.spheres().size(), 0);
     for (std::size_t p = 0; p < pl.size(); ++p) touched_before[pl.first[p]] |= pl.touching[p];
-  }
+  });
   EXPECT_GT(rows_checked, 5000u);
   EXPECT_GT(empty_rows_after_contact, 10u);  // rows that lost their last contact were among them
 }

@@ -101,4 +101,13 @@ void take_refitted(Ranking& ranking, std::size_t k, double chi2, const std::vect
   decide(residuals, settings, ranking);
 }
 
+void drop_candidate(Ranking& ranking, std::size_t k, const std::vector<Residual>& residuals,
+                    const RankSettings& settings) {
+  if (k >= ranking.candidates.size())
+    throw AnalysisError("drop_candidate: no candidate " + std::to_string(k) + " of " +
+                        std::to_string(ranking.candidates.size()));
+  ranking.candidates.erase(ranking.candidates.begin() + static_cast<std::ptrdiff_t>(k));
+  decide(residuals, settings, ranking);
+}
+
 }  // namespace ballast::analysis::diagnosis

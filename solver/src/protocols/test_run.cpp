@@ -124,13 +124,13 @@ class TestRun {
     state_.last_sample = sim_.step_count();
     const double force = recorder_->normal_force().back();
     if (!std::isfinite(force))
-      throw std::runtime_error("test stopped: the plate force is not finite at t = " + std::to_string(sim_.time()) + " s");
+      throw TestStopped("test stopped: the plate force is not finite at t = " + std::to_string(sim_.time()) + " s");
     const Escape e = worst_escape(sim_, rig_);
     if (e.distance > 0) {
       std::ostringstream msg;
       msg << "test stopped: sphere " << e.sphere << " left the box by " << e.distance * 1e3 << " mm at t = "
           << sim_.time() << " s";
-      throw std::runtime_error(msg.str());
+      throw TestStopped(msg.str());
     }
     if (control.on_sample) control.on_sample(sim_, rig_);
   }

@@ -74,7 +74,7 @@ TEST(TestRig, ASphereThatLeavesTheBoxStopsTheRun) {
   try {
     run_test(std::move(t), compression_plan(study), {});
     ADD_FAILURE() << "the run went on without the sphere";
-  } catch (const std::runtime_error& e) {
+  } catch (const TestStopped& e) {
     EXPECT_NE(std::string(e.what()).find("left the box"), std::string::npos) << e.what();
   }
 }

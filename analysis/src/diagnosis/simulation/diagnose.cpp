@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -76,8 +77,13 @@ nlohmann::json residuals_json(const std::vector<Residual>& rs) {
 nlohmann::json refit_json(const Refit& r) {
   nlohmann::json values;
   for (std::size_t k = 0; k < r.names.size(); ++k) values[r.names[k]] = r.values[k];
-  return {{"mechanism", r.mechanism}, {"values", values},           {"chi2_before", r.chi2_before},
-          {"chi2_after", r.chi2_after}, {"evaluations", r.evaluations}, {"converged", r.converged}};
+  return {{"mechanism", r.mechanism},
+          {"values", values},
+          {"chi2_before", r.chi2_before},
+          {"chi2_after", r.chi2_after},
+          {"evaluations", r.evaluations},
+          {"stopped_evaluations", r.stopped_evaluations},
+          {"converged", r.converged}};
 }
 
 // The step a mechanism's signature is taken at: its typical values, or those of `steps`.
@@ -94,8 +100,8 @@ std::vector<double> step_values(const dem::Mechanism& m, const dem::ModelVariant
 
 // Nelder-Mead on the logarithm of the mechanism's main parameter, the others at their steps, from
 // the best of a scan around where the ranking's amplitude puts it; the objective is the chi-square
-// on the residuals' keys.
-std::pair<Refit, dem::ModelVariant> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
+// on the residuals' keys, infinite where the simulations stop. Nothing when they stop everywhere.
+std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
                                                     const dem::Mechanism& m, double amplitude,
                                                     const FeatureTable& measured, const std::vector<Residual>& before,
                                                     const std::vector<TestRequest>& tests,
@@ -110,9 +116,16 @@ std::pair<Refit, dem::ModelVariant> refit_mechanism(VariantRunner& runner, const
     m.apply(on, v);
     return std::pair{on, v};
   };
+  int stopped = 0;
   auto objective = [&](const std::vector<double>& x) {
-    const FeatureTable f = feature_table(simulate(runner, variant_at(x[0]).first, tests, settings.seeds), features);
-    return chi_square(on_keys(before, residuals(measured, f, settings.residuals)));
+    std::vector<Recording> runs;
+    try {
+      runs = simulate(runner, variant_at(x[0]).first, tests, settings.seeds);
+    } catch (const SimulationFailed&) {
+      ++stopped;
+      return std::numeric_limits<double>::infinity();
+    }
+    return chi_square(on_keys(before, residuals(measured, feature_table(runs, features), settings.residuals)));
   };
   // The amplitude's guess can be far off (the signature is linear in the strength, the effect need
   // not be), so doublings on both sides of it are tried first and the simplex starts at the best.
@@ -132,6 +145,7 @@ std::pair<Refit, dem::ModelVariant> refit_mechanism(VariantRunner& runner, const
     }
   }
   const Minimum min = nelder_mead(objective, {start}, {std::log(1.5)}, settings.refit);
+  if (!std::isfinite(min.value)) return std::nullopt;
   auto [fitted, fitted_values] = variant_at(min.x[0]);
   Refit r;
   r.mechanism = m.name();
@@ -140,8 +154,9 @@ std::pair<Refit, dem::ModelVariant> refit_mechanism(VariantRunner& runner, const
   r.chi2_before = chi_square(before);
   r.chi2_after = min.value;
   r.evaluations = scanned + min.evaluations;
+  r.stopped_evaluations = stopped;
   r.converged = min.converged;
-  return {r, fitted};
+  return std::pair{r, fitted};
 }
 
 }  // namespace
@@ -213,7 +228,14 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
     dem::ModelVariant on = base;
     m->apply(on, step_values(*m, base, settings.steps));
     if (on == base) continue;  // already switched on at its typical values: nothing to learn
-    const FeatureTable f = feature_table(simulate(runner, on, tests, settings.seeds), features);
+    std::vector<Recording> runs;
+    try {
+      runs = simulate(runner, on, tests, settings.seeds);
+    } catch (const SimulationFailed& e) {
+      d.failed.push_back({m->name(), "sensitivity", e.what()});
+      continue;
+    }
+    const FeatureTable f = feature_table(runs, features);
     signatures.push_back(signature(m->name(), m->parameters(base).size(), d.residuals, base_features, f));
   }
   d.ranking = rank(d.residuals, signatures, settings.rank);
@@ -230,8 +252,14 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       if (next == cs.end() || (refits.size() >= settings.refit_candidates && next != cs.begin())) break;
       const auto k = static_cast<std::size_t>(next - cs.begin());
       const std::string name = next->mechanism;
-      refits[name] = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, measured, d.residuals,
-                                     tests, features, settings);
+      auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, measured, d.residuals,
+                                   tests, features, settings);
+      if (!refit) {
+        d.failed.push_back({name, "refit", "every refit evaluation's simulations stopped"});
+        drop_candidate(d.ranking, k, d.residuals, settings.rank);
+        continue;
+      }
+      refits[name] = std::move(*refit);
       take_refitted(d.ranking, k, refits[name].first.chi2_after, d.residuals, settings.rank);
     }
     if (d.ranking.finding && refits.count(d.ranking.candidates.front().mechanism)) {
@@ -266,6 +294,9 @@ nlohmann::json Diagnosis::to_json() const {
                             {"chi2", c.chi2},
                             {"criterion", c.criterion},
                             {"refitted", c.refitted}});
+  j["failed"] = nlohmann::json::array();
+  for (const FailedCandidate& f : failed)
+    j["failed"].push_back({{"mechanism", f.mechanism}, {"stage", f.stage}, {"error", f.error}});
   j["words"] = words;
   j["errors_before"] = errors_before.to_json();
   if (refit) {
@@ -288,6 +319,10 @@ std::string Diagnosis::markdown() const {
   for (const Candidate& c : ranking.candidates)
     md << "| " << c.mechanism << (c.refitted ? " (refitted)" : "") << " | " << c.parameters << " | "
        << 100 * c.explained << " % | " << c.criterion << " |\n";
+  if (!failed.empty()) {
+    md << "\nLeft out of the ranking, their simulations stopped:\n";
+    for (const FailedCandidate& f : failed) md << "- " << f.mechanism << " (" << f.stage << "): " << f.error << "\n";
+  }
   md << "\n| Eq. 1 error | before | after |\n|---|---|---|\n";
   auto row = [&](const std::string& what, double before, std::optional<double> after) {
     md << "| " << what << " | " << before << " | ";
@@ -298,17 +333,23 @@ std::string Diagnosis::markdown() const {
   if (errors_before.compression_path)
     row("compression path", *errors_before.compression_path,
         errors_after ? errors_after->compression_path : std::optional<double>{});
+  auto kn = [](double load) {
+    std::ostringstream out;
+    out << std::setprecision(3) << load / 1e3 << " kN";
+    return out.str();
+  };
   for (const auto& [load, e] : errors_before.dilation)
-    row("dilation at " + std::to_string(load / 1e3) + " kN", e,
+    row("dilation at " + kn(load), e,
         errors_after ? std::optional<double>{errors_after->dilation.at(load)} : std::nullopt);
   for (const auto& [load, e] : errors_before.shear_force)
-    row("shear force at " + std::to_string(load / 1e3) + " kN", e,
+    row("shear force at " + kn(load), e,
         errors_after ? std::optional<double>{errors_after->shear_force.at(load)} : std::nullopt);
   auto refit_line = [&](const char* what, const Refit& r) {
     md << "\n" << what << " " << r.mechanism << ":";
     for (std::size_t k = 0; k < r.names.size(); ++k) md << " " << r.names[k] << " = " << r.values[k];
-    md << " (SI); chi-square " << r.chi2_before << " -> " << r.chi2_after << " in " << r.evaluations
-       << " evaluations.\n";
+    md << " (SI); chi-square " << r.chi2_before << " -> " << r.chi2_after << " in " << r.evaluations << " evaluations";
+    if (r.stopped_evaluations > 0) md << ", " << r.stopped_evaluations << " of them stopped (counted as worst)";
+    md << ".\n";
   };
   if (refit) refit_line("Refit of", *refit);
   for (const Refit& r : alternatives) refit_line("Also refitted, ranked lower:", r);

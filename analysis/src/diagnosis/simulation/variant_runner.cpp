@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "ballast/atomic_file.h"
 #include "ballast/dem/geometry/specimen_cloud.h"
 #include "ballast/dem/mechanisms/frame_deflection.h"
 #include "ballast/dem/protocols/test_plan.h"
@@ -35,6 +36,14 @@ std::string hash_of(const std::string& text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+std::string describe(const TestRequest& r) {
+  std::ostringstream out;
+  if (r.kind == TestKind::compression) out << "compression";
+  else out << "shear at " << r.normal_load / 1e3 << " kN";
+  out << ", seed " << r.seed;
+  return out.str();
 }
 
 }  // namespace
@@ -116,6 +125,8 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
     if (const std::optional<Recording> found = cached(hashes[k], keys[k])) {
       out[k] = *found;
       ++hits_;
+    } else if (known_failure(hashes[k], keys[k])) {
+      ++hits_;
     } else if (std::find(hashes.begin(), hashes.begin() + static_cast<std::ptrdiff_t>(k), hashes[k]) ==
                hashes.begin() + static_cast<std::ptrdiff_t>(k)) {
       misses.push_back(k);
@@ -127,19 +138,41 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
   // and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
   // (Those two runs were also wrong, which is how the neighbour search's reliance on getting the
   // threads it asked for was found: SolverDeterminism.ARunInsideAnotherParallelRegion...)
+  // Once one run of the batch has stopped the batch fails, so the runs still going are abandoned
+  // at their next sample and those not started are skipped; the runs that ended are cached.
   std::vector<std::exception_ptr> failed(misses.size());
+  std::vector<std::optional<std::string>> stopped(misses.size());
+  std::vector<char> ran(misses.size(), 0);
+  std::atomic<bool> abandon{false};
+  struct Abandoned {};
+  dem::RunControl control;
+  control.on_sample = [&](const dem::Simulation&, const dem::Rig&) {
+    if (abandon) throw Abandoned{};
+  };
   std::atomic<std::size_t> next{0};
   std::mutex progress;
   const auto work = [&] {
     omp_set_num_threads(1);
-    for (std::size_t m; (m = next++) < misses.size();) {
+    for (std::size_t m; !abandon && (m = next++) < misses.size();) {
       try {
         const std::size_t k = misses[m];
         const Job& job = jobs[k];
         const auto started = std::chrono::steady_clock::now();
         dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
         setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
-        Recording rec = dem::run_test(dem::rig_test(specimens_.at(job.request.seed), setup), plans[k], {}).recording;
+        dem::RiggedTest test = dem::rig_test(specimens_.at(job.request.seed), setup);
+        Recording rec;
+        try {
+          rec = dem::run_test(std::move(test), plans[k], control).recording;
+        } catch (const Abandoned&) {
+          continue;
+        } catch (const dem::TestStopped& e) {
+          stopped[m] = e.what();
+          abandon = true;
+          const std::lock_guard<std::mutex> lock(progress);
+          std::cerr << "  simulation " << ++simulations_ << " stopped: " << describe(job.request) << ": " << e.what() << "\n";
+          continue;
+        }
         rec.meta.source = Source::simulation;
         rec.meta.ballast = job.variant.ballast.name;
         rec.meta.test_kind = job.request.kind;
@@ -149,11 +182,11 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
         rec.meta.parameters = keys[k];
         rec.meta.code_version = code_version();
         out[k] = std::move(rec);
+        ran[m] = 1;
         // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
         const std::lock_guard<std::mutex> lock(progress);
-        std::cerr << "  simulation " << ++simulations_ << " (" << hits_ << " from the cache): "
-                  << (job.request.kind == TestKind::compression ? "compression" : "shear") << ", seed "
-                  << job.request.seed << ", " << std::fixed << std::setprecision(1)
+        std::cerr << "  simulation " << ++simulations_ << " (" << hits_ << " from the cache): " << describe(job.request)
+                  << ", " << std::fixed << std::setprecision(1)
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
                   << std::defaultfloat;
       } catch (...) {
@@ -170,15 +203,39 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
   omp_set_num_threads(threads_before);
   for (const std::exception_ptr& e : failed)
     if (e) std::rethrow_exception(e);
-  for (std::size_t k : misses) {
+  for (std::size_t m = 0; m < misses.size(); ++m) {
+    const std::size_t k = misses[m];
+    if (stopped[m]) {
+      failures_[hashes[k]] = *stopped[m];
+      if (!cache_.empty())
+        write_text_atomically(failure_file(hashes[k]), nlohmann::json{{"key", keys[k]}, {"error", *stopped[m]}}.dump(1) + "\n");
+      continue;
+    }
+    if (!ran[m]) continue;
     if (!cache_.empty()) write_hdf5(out[k], cache_ / ("run-" + hashes[k] + ".h5"));
     memo_[hashes[k]] = out[k];
   }
+  for (std::size_t k = 0; k < n; ++k)
+    if (const auto why = failures_.find(hashes[k]); why != failures_.end())
+      throw SimulationFailed(describe(jobs[k].request) + ": " + why->second);
   for (std::size_t k = 0; k < n; ++k) {
     if (out[k].meta.parameters.is_null()) out[k] = memo_.at(hashes[k]);  // a repeat of an earlier job in the batch
     dem::add_frame_deflection(out[k], jobs[k].variant.frame_compliance);
   }
   return out;
+}
+
+std::filesystem::path VariantRunner::failure_file(const std::string& hash) const {
+  return cache_ / ("stopped-" + hash + ".json");
+}
+
+std::optional<std::string> VariantRunner::known_failure(const std::string& hash, const nlohmann::json& key) {
+  if (auto found = failures_.find(hash); found != failures_.end()) return found->second;
+  if (cache_.empty() || !std::filesystem::exists(failure_file(hash))) return std::nullopt;
+  std::ifstream in(failure_file(hash));
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || j.value("key", nlohmann::json()) != key || !j.contains("error")) return std::nullopt;
+  return failures_[hash] = j.at("error").get<std::string>();
 }
 
 std::optional<Recording> VariantRunner::cached(const std::string& hash, const nlohmann::json& key) {

@@ -55,4 +55,8 @@ Ranking rank(const std::vector<Residual>& residuals, const std::vector<Signature
 void take_refitted(Ranking& ranking, std::size_t k, double chi2, const std::vector<Residual>& residuals,
                    const RankSettings& settings = {});
 
+// Removes candidate k (its refit could not be simulated), then decides again.
+void drop_candidate(Ranking& ranking, std::size_t k, const std::vector<Residual>& residuals,
+                    const RankSettings& settings = {});
+
 }  // namespace ballast::analysis::diagnosis

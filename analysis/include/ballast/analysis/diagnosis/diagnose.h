@@ -15,6 +15,10 @@
 //      slope negative, which its typical step did not show, and frame compliance ranked first on
 //      the signatures alone);
 //   4. the paper's Eq. 1 errors of the medians before and after.
+// A candidate whose sensitivity runs stop (SimulationFailed: a sphere left the box, say) is reported
+// as failed and left out of the ranking; in a refit, an evaluation that stops counts as the worst
+// (an infinite chi-square), and a candidate whose every refit evaluation stops is dropped. Only the
+// base variant's own runs stopping ends the diagnosis.
 // The recordings' metadata are not read beyond test kind, ballast and normal load; the features'
 // windows come from the runner's study (feature_settings).
 #include <map>
@@ -59,12 +63,21 @@ struct Refit {
   std::vector<double> values;  // SI, in the mechanism's parameter order
   double chi2_before = 0, chi2_after = 0;
   int evaluations = 0;
+  int stopped_evaluations = 0;  // of those, evaluations whose simulations stopped (counted as worst)
   bool converged = false;
+};
+
+// A candidate left out of the ranking because its simulations stopped.
+struct FailedCandidate {
+  std::string mechanism;
+  std::string stage;  // "sensitivity" (at its step) or "refit" (every evaluation stopped)
+  std::string error;  // SimulationFailed's message: the test, the seed and why
 };
 
 struct Diagnosis {
   std::vector<Residual> residuals;
   Ranking ranking;
+  std::vector<FailedCandidate> failed;
   std::string words;
   CurveErrors errors_before;
   std::optional<Refit> refit;       // of the finding

@@ -2,11 +2,13 @@
 // Forward simulations for the diagnosis: the study's compression or shear test of a model variant
 // (solver/include/ballast/dem/mechanisms/mechanism.h) on a specimen made from a seed, as a
 // results-schema recording. Specimens and recordings are cached on disk under keys that hash
-// everything they depend on, so a rerun of a diagnosis costs no simulation.
+// everything they depend on, so a rerun of a diagnosis costs no simulation; so are runs that the
+// specimen's physics stopped (dem::TestStopped), which fail again from the cache.
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,12 @@ struct TestRequest {
   std::uint64_t seed = 1;  // of the specimen
 };
 
+// A forward run stopped by the specimen's physics (a sphere left the box, the plate force is not
+// finite): the variant is unfit, not the input. The message names the test, the seed and why.
+struct SimulationFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // A study with a JSON merge patch applied over one of its profiles (e.g. a tiny box for tests).
 Study load_study_patched(const std::filesystem::path& config, const std::string& profile, const nlohmann::json& patch);
 
@@ -37,7 +45,9 @@ class VariantRunner {
   Recording run(const dem::ModelVariant& v, const TestRequest& r, const Study& programme);
 
   // A batch: what the caches do not hold runs in parallel, one simulation per thread; the results
-  // come back in the jobs' order and equal those of one run() each.
+  // come back in the jobs' order and equal those of one run() each. If a run stops, SimulationFailed
+  // names the first job (in the batch's order) known to stop; the runs still going are abandoned,
+  // those that ended are cached.
   struct Job {
     dem::ModelVariant variant;
     TestRequest request;
@@ -53,12 +63,15 @@ class VariantRunner {
  private:
   const dem::Simulation& specimen(std::uint64_t seed);
   std::optional<Recording> cached(const std::string& hash, const nlohmann::json& key);
+  std::optional<std::string> known_failure(const std::string& hash, const nlohmann::json& key);
+  std::filesystem::path failure_file(const std::string& hash) const;
 
   Study study_;
   std::string specimen_model_;
   std::filesystem::path cache_;
   std::map<std::uint64_t, dem::Simulation> specimens_;
   std::map<std::string, Recording> memo_;  // runs of this process, by key hash (before the frame's deflection)
+  std::map<std::string, std::string> failures_;  // runs that stopped, by key hash: why
   int simulations_ = 0, hits_ = 0;
 };
 

@@ -6,16 +6,24 @@
 // depends only on the simulation's state and step counter, so a run resumed from a checkpoint takes
 // the same steps, samples and checkpoints as one that never stopped, and (the engine's snapshots
 // being bit for bit) ends with the same recording.
-// A sphere centre found outside the box at a sample stops the run with an error naming it.
+// A sphere centre found outside the box at a sample, or a plate force that is not finite, stops the
+// run with TestStopped naming it.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 
 #include "ballast/dem/protocols/test_plan.h"
 #include "ballast/dem/protocols/test_rig.h"
 #include "ballast/recording.h"
 
 namespace ballast::dem {
+
+// The specimen's physics ended the run (not a bad input): a caller that explores variants, such as
+// the diagnosis, can count the variant as failed and go on.
+struct TestStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct Progress {
   const char* phase = "";                   // "loading", "shearing"

@@ -52,4 +52,15 @@ double chi_square(const std::vector<Residual>& r) {
   return sum;
 }
 
+double chi_square_with_weights_of(const std::vector<Residual>& reference, const FeatureTable& simulated) {
+  double sum = 0;
+  for (const Residual& r : reference) {
+    const auto sim = simulated.find(r.key);
+    double t = r.t;
+    if (sim != simulated.end() && !sim->second.empty()) t = (r.measured - moments(sim->second).mean) / r.standard_error;
+    sum += t * t;
+  }
+  return sum;
+}
+
 }  // namespace ballast::analysis::diagnosis

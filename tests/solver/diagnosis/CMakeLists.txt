@@ -4,7 +4,7 @@ if(NOT TARGET ballast_diagnosis)
   add_subdirectory(${PROJECT_SOURCE_DIR}/analysis/diagnosis ${PROJECT_BINARY_DIR}/analysis/diagnosis)
 endif()
 ballast_add_test(diagnosis_units_test SOURCES features_test.cpp residuals_test.cpp attribution_test.cpp
-  nelder_mead_test.cpp LIBS ballast_diagnosis)
+  line_minimum_test.cpp LIBS ballast_diagnosis)
 ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_test.cpp abrasion_test.cpp LIBS ballast_solver)
 # The reduced blind benchmark runs dozens of DEM tests: minutes on an idle 2-core machine, more under load.
 ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ballast_diagnosis_sim LABELS long TIMEOUT 3600)

@@ -24,5 +24,17 @@ TEST(DiagnosisResiduals, ScatterIsFlooredAndSingleRepeatsAreSkipped) {
   EXPECT_NEAR(chi_square(r), 4.0, 1e-12);
 }
 
+TEST(DiagnosisResiduals, ARefitsChiSquareKeepsTheReferencesWeights) {
+  // Reference: measured {1, 2, 3} against simulated {4, 5}: standard error sqrt(1/3 + 1/4).
+  const auto reference = residuals({{"a", {1, 2, 3}}, {"b", {10, 12}}}, {{"a", {4, 5}}, {"b", {11, 13}}});
+  ASSERT_EQ(reference.size(), 2u);
+  // A simulation whose "a" repeats agree exactly (mean 3): its own residual would floor the spread
+  // and change the weight; this keeps the reference's. "b" is missing and counts as it was.
+  const double se = std::sqrt(1.0 / 3.0 + 0.5 / 2.0);
+  EXPECT_NEAR(chi_square_with_weights_of(reference, {{"a", {3, 3}}}), (1.0 / se) * (1.0 / se) + reference[1].t * reference[1].t,
+              1e-12);
+  EXPECT_NEAR(chi_square_with_weights_of(reference, {{"a", {4, 5}}, {"b", {11, 13}}}), chi_square(reference), 1e-12);
+}
+
 }  // namespace
 }  // namespace ballast::analysis::diagnosis

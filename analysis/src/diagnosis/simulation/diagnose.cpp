@@ -98,12 +98,13 @@ std::vector<double> step_values(const dem::Mechanism& m, const dem::ModelVariant
   return values;
 }
 
-// Nelder-Mead on the logarithm of the mechanism's main parameter, the others at their steps, from
-// the best of a scan around where the ranking's amplitude puts it; the objective is the chi-square
-// on the residuals' keys, infinite where the simulations stop. Nothing when they stop everywhere.
+// The mechanism's main parameter refitted along its logarithm, the others at their steps
+// (line_minimum.h), round where the ranking's amplitude puts it; the objective is the chi-square on
+// the residuals' keys with their weights, infinite where the simulations stop. Nothing when they
+// stop everywhere.
 std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
                                                     const dem::Mechanism& m, double amplitude,
-                                                    const FeatureTable& measured, const std::vector<Residual>& before,
+                                                    const std::vector<Residual>& before,
                                                     const std::vector<TestRequest>& tests,
                                                     const FeatureSettings& features, const DiagnosisSettings& settings) {
   const std::vector<dem::MechanismParameter> params = m.parameters(base);
@@ -117,43 +118,30 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
     return std::pair{on, v};
   };
   int stopped = 0;
-  auto objective = [&](const std::vector<double>& x) {
+  auto objective = [&](double log_value) {
     std::vector<Recording> runs;
     try {
-      runs = simulate(runner, variant_at(x[0]).first, tests, settings.seeds);
+      runs = simulate(runner, variant_at(log_value).first, tests, settings.seeds);
     } catch (const SimulationFailed&) {
       ++stopped;
       return std::numeric_limits<double>::infinity();
     }
-    return chi_square(on_keys(before, residuals(measured, feature_table(runs, features), settings.residuals)));
+    return chi_square_with_weights_of(before, feature_table(runs, features));
   };
   // The amplitude's guess can be far off (the signature is linear in the strength, the effect need
-  // not be), so doublings on both sides of it are tried first and the simplex starts at the best.
+  // not be: creep's guess was 5.6 times off), so the refit looks first at 4^-2 ... 4^2 times it.
   const double guess = std::log(values[0]) + std::log(std::clamp(amplitude, 0.05, 20.0)) / main.strength_exponent;
-  double start = guess, start_value = objective({guess});
-  int scanned = 1;
-  const double log_lo = std::log(std::max(main.lo, 1e-300)), log_hi = std::log(main.hi);
-  for (int j = -settings.refit_scan_doublings; j <= settings.refit_scan_doublings; ++j) {
-    if (j == 0) continue;
-    // A value clamped to a bound twice comes back from the runner's cache.
-    const double x = std::clamp(guess + j * std::log(2.0), log_lo, log_hi);
-    const double v = objective({x});
-    ++scanned;
-    if (v < start_value) {
-      start = x;
-      start_value = v;
-    }
-  }
-  const Minimum min = nelder_mead(objective, {start}, {std::log(1.5)}, settings.refit);
+  const Minimum min = line_minimum(objective, guess, std::log(4.0), 2, std::log(std::max(main.lo, 1e-300)),
+                                   std::log(main.hi), settings.refit);
   if (!std::isfinite(min.value)) return std::nullopt;
-  auto [fitted, fitted_values] = variant_at(min.x[0]);
+  auto [fitted, fitted_values] = variant_at(min.x);
   Refit r;
   r.mechanism = m.name();
   for (const auto& p : params) r.names.push_back(p.name);
   r.values = fitted_values;
   r.chi2_before = chi_square(before);
   r.chi2_after = min.value;
-  r.evaluations = scanned + min.evaluations;
+  r.evaluations = min.evaluations;
   r.stopped_evaluations = stopped;
   r.converged = min.converged;
   return std::pair{r, fitted};
@@ -252,7 +240,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       if (next == cs.end() || (refits.size() >= settings.refit_candidates && next != cs.begin())) break;
       const auto k = static_cast<std::size_t>(next - cs.begin());
       const std::string name = next->mechanism;
-      auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, measured, d.residuals,
+      auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, d.residuals,
                                    tests, features, settings);
       if (!refit) {
         d.failed.push_back({name, "refit", "every refit evaluation's simulations stopped"});

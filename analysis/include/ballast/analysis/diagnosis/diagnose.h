@@ -6,10 +6,10 @@
 //      (common specimens, so the signature is the mechanism's and not the specimens'), and rank
 //      (attribution.h);
 //   3. if some feature lies outside the scatter, refit the main parameter of the ranking's first
-//      candidates (Nelder-Mead in its logarithm, from the best of doublings around the value the
-//      ranking's amplitude gives: measured, a refit from that guess alone ended 5.6 times off for
-//      creep), stopping when the simplex's chi-squares agree within the scatter (1) and its vertices
-//      within 10 % of the parameter, and rank them again on the chi-square their refitted
+//      candidates (line_minimum.h along its logarithm, first at 4^-2 ... 4^2 times the value the
+//      ranking's amplitude gives, which can be far off: 5.6 times for creep, measured), stopping
+//      when the bracket's chi-squares agree within the scatter (1) or it has narrowed to 10 % of
+//      the parameter, and rank them again on the chi-square their refitted
 //      simulations leave: a signature is linear in the mechanism's strength, its effect need not be
 //      (measured on the tiny box: contact creep at 4 times its typical strength turned the unloading
 //      slope negative, which its typical step did not show, and frame compliance ranked first on
@@ -29,7 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ballast/analysis/diagnosis/attribution.h"
-#include "ballast/analysis/diagnosis/nelder_mead.h"
+#include "ballast/analysis/diagnosis/line_minimum.h"
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
 namespace ballast::analysis::diagnosis {
@@ -42,11 +42,10 @@ struct DiagnosisSettings {
   nlohmann::json steps = nlohmann::json::object();
   ResidualSettings residuals;
   RankSettings rank;
-  // A chi-square of 1 (the scatter) and a tenth of the main parameter's logarithm (10 %).
-  MinimiseSettings refit{1.0, 0.1, 10};
+  // A chi-square of 1 (the scatter) or a tenth of the main parameter's logarithm (10 %).
+  MinimiseSettings refit{1.0, 0.1, 12};
   bool refit_enabled = true;
   std::size_t refit_candidates = 2;  // refitted and ranked again at least (and the leader always)
-  int refit_scan_doublings = 4;      // the refit first tries the amplitude's guess x 2^(-4 ... 4)
 };
 
 // The paper's Eq. 1 between the medians of recordings and simulations.

@@ -34,4 +34,11 @@ std::vector<Residual> residuals(const FeatureTable& measured, const FeatureTable
 // sum of t^2: how far the simulation is from the recordings as a whole.
 double chi_square(const std::vector<Residual>& r);
 
+// sum over the reference's features of ((measured mean - simulated mean) / the reference's standard
+// error)^2: a refit's objective, whose weights must not move with the parameter (with the
+// simulation's own spread in them, a compliance that made two seeds' slopes agree more closely
+// raised t, and the chi-square, on its way to the planted value). A feature the simulation lacks
+// counts as in the reference.
+double chi_square_with_weights_of(const std::vector<Residual>& reference, const FeatureTable& simulated);
+
 }  // namespace ballast::analysis::diagnosis

@@ -327,9 +327,8 @@ void Simulation::integrate() {
   const auto chunks = static_cast<std::ptrdiff_t>((n + batch - 1) / batch);
   const std::ptrdiff_t threshold = (parallel_thresholds().bodies + batch - 1) / batch;
   const std::vector<Vec3>& reference = lists_.reference.sphere_position;
-  double drift2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : drift2) if (chunks >= threshold)
-  for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
+  const double drift2 = max_over_indices(chunks, chunks >= threshold, [&](std::ptrdiff_t chunk) {
+    double chunk_drift2 = 0;
     const std::size_t c0 = static_cast<std::size_t>(chunk) * batch, c1 = std::min(n, c0 + batch);
     bool all_dynamic = true;
     for (std::size_t c = c0; c < c1; ++c) {
@@ -387,9 +386,10 @@ void Simulation::integrate() {
     for (std::size_t c = c0; c < c1; ++c) {
       clumps_.position[c] += dt * clumps_.velocity[c];
       const Eigen::Matrix3d rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation + 9 * (c - c0));
-      drift2 = std::max(drift2, place_members(clumps_, static_cast<std::uint32_t>(c), rot, spheres_, reference));
+      chunk_drift2 = std::max(chunk_drift2, place_members(clumps_, static_cast<std::uint32_t>(c), rot, spheres_, reference));
     }
-  }
+    return chunk_drift2;
+  });
   sphere_drift_ = std::sqrt(drift2);
 }
 

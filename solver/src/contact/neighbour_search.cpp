@@ -72,14 +72,11 @@ struct Candidate {
 // threads' lists in thread order keeps the order without a global sort.
 std::vector<Candidate> sphere_candidates(const Spheres& s, const Grid& g, double skin) {
   const std::size_t n = s.size();
-  const int threads = static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().bodies ? omp_get_max_threads() : 1;
-  std::vector<std::vector<Candidate>> parts(threads);
-#pragma omp parallel num_threads(threads)
-  {
-    // The team may be smaller than asked for (inside another parallel region it is one thread):
-    // the ranges follow the team that runs, or spheres would go unlisted.
-    const auto team = static_cast<std::size_t>(omp_get_num_threads());
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+  const bool parallel = static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().bodies;
+  std::vector<std::vector<Candidate>> parts(parallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1);
+  // The team may be smaller than asked for (inside another parallel region it is one thread): the
+  // ranges follow the team that runs, or spheres would go unlisted.
+  on_team(parallel, [&](std::size_t t, std::size_t team) {
     const std::size_t begin = n * t / team, end = n * (t + 1) / team;
     std::vector<Candidate>& out = parts[t];
     std::vector<std::uint32_t> row;
@@ -104,7 +101,7 @@ std::vector<Candidate> sphere_candidates(const Spheres& s, const Grid& g, double
       std::sort(row.begin(), row.end());
       for (std::uint32_t j : row) out.push_back({static_cast<std::uint32_t>(i), j});
     }
-  }
+  });
   std::vector<Candidate> all;
   for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
   return all;
@@ -148,11 +145,10 @@ PairList carry_over(const std::vector<Candidate>& cand, const PairList& old, con
 
 double largest_sphere_displacement(const Spheres& s, const NeighbourReference& ref) {
   if (ref.sphere_position.size() != s.size()) return std::numeric_limits<double>::infinity();
-  double d2 = 0;
   const auto n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for reduction(max : d2) schedule(static) if (n >= parallel_thresholds().pairs)
-  for (std::ptrdiff_t k = 0; k < n; ++k) d2 = std::max(d2, (s.position[k] - ref.sphere_position[k]).squaredNorm());
-  return std::sqrt(d2);
+  return std::sqrt(max_over_indices(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t k) {
+    return (s.position[k] - ref.sphere_position[k]).squaredNorm();
+  }));
 }
 
 double largest_group_displacement(std::span<const WallGroup> groups, const NeighbourReference& ref) {

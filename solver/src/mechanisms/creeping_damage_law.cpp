@@ -30,12 +30,11 @@ class CreepingDamageLoop final : public ForceLoop {
  private:
   void creep(const ForceContext& ctx, PairList& pl) const {
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_pairs)
-    for (std::ptrdiff_t p = 0; p < n; ++p) {
-      if (!(pl.normal_force[p] > 0)) continue;
+    for_each_index(n, n >= min_parallel_pairs, [&](std::ptrdiff_t p) {
+      if (!(pl.normal_force[p] > 0)) return;
       ContactState& s = pl.state[p];
       s.radius = crept_radius(ctx.constants[pl.type[p]], s.radius, pl.normal_force[p], ctx.dt, params_);
-    }
+    });
   }
 
   LawForceLoop<ConicalDamage> cdm_;

@@ -20,25 +20,23 @@ class AbrasionLoop final : public ModifierLoop {
   void after_sphere_pairs(const ForceContext& ctx, PairList& pl) const override {
     const Spheres& s = ctx.spheres;
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
-    for (std::ptrdiff_t p = 0; p < n; ++p) {
+    for_each_index(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t p) {
       ContactState& st = pl.state[p];
-      if (!pl.touching[p] || !st.sliding) continue;
+      if (!pl.touching[p] || !st.sliding) return;
       const std::uint32_t i = pl.first[p], j = pl.second[p];
       const double overlap = s.radius[i] + s.radius[j] - (s.position[j] - s.position[i]).norm();
       const Vec3 v = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], s.radius[i], s.velocity[j],
                                                s.angular_velocity[j], s.radius[j], overlap, st.normal);
       st.radius = worn_radius(ctx.constants[pl.type[p]], st, pl.normal_force[p], slip_speed(v, st.normal) * ctx.dt, params_);
-    }
+    });
   }
 
   void after_wall_pairs(const ForceContext& ctx, PairList& pl) const override {
     const Spheres& s = ctx.spheres;
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
-    for (std::ptrdiff_t p = 0; p < n; ++p) {
+    for_each_index(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t p) {
       ContactState& st = pl.state[p];
-      if (!in_contact(st) || !st.sliding) continue;
+      if (!in_contact(st) || !st.sliding) return;
       const PlacedWall& w = ctx.walls[pl.first[p]];
       const std::uint32_t k = pl.second[p];
       const double r = s.radius[k];
@@ -47,7 +45,7 @@ class AbrasionLoop final : public ModifierLoop {
                                                Vec3::Zero(), hertzian_wall_factor * r, s.velocity[k],
                                                s.angular_velocity[k], r, gap.overlap, st.normal);
       st.radius = worn_radius(ctx.constants[pl.type[p]], st, pl.normal_force[p], slip_speed(v, st.normal) * ctx.dt, params_);
-    }
+    });
   }
 
   AbrasionParams params_;

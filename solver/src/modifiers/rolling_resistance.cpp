@@ -1,7 +1,5 @@
 #include "ballast/dem/modifiers/rolling_resistance.h"
 
-#include <omp.h>
-
 #include "ballast/dem/law_registry.h"
 #include "ballast/dem/laws/law_options.h"
 #include "ballast/dem/modifiers/modifier_loop.h"
@@ -20,10 +18,7 @@ class RollingResistanceLoop final : public ModifierLoop {
   void after_sphere_pairs(const ForceContext& ctx, PairList& pl) const override {
     const Spheres& s = ctx.spheres;
     const std::size_t n = pl.size();
-#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs)
-    {
-      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    on_team(static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs, [&](std::size_t t, std::size_t threads) {
       const std::size_t end = detail::thread_start(pl, t + 1, threads);
       for (std::size_t p = detail::thread_start(pl, t, threads); p < end; ++p) {
         if (!pl.touching[p]) continue;
@@ -32,17 +27,16 @@ class RollingResistanceLoop final : public ModifierLoop {
         pl.row_torque[i] += m;
         pl.add_torque_second(p, -m);
       }
-    }
+    });
   }
 
   // The wall is body 1 and does not turn; its moment is not recorded.
   void after_wall_pairs(const ForceContext& ctx, PairList& pl) const override {
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().pairs)
-    for (std::ptrdiff_t p = 0; p < n; ++p) {
-      if (!in_contact(pl.state[p])) continue;
+    for_each_index(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t p) {
+      if (!in_contact(pl.state[p])) return;
       pl.torque_second[p] -= step(ctx, pl, static_cast<std::size_t>(p), -ctx.spheres.angular_velocity[pl.second[p]]);
-    }
+    });
   }
 
   Vec3 step(const ForceContext& ctx, PairList& pl, std::size_t p, const Vec3& relative) const {

@@ -24,8 +24,6 @@
 #include "ballast/dem/model/spheres.h"
 #include "ballast/dem/parallel.h"
 
-#include <omp.h>
-
 namespace ballast::dem {
 
 struct ForceContext {
@@ -126,10 +124,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
   pl.row_force.resize(s.size());
   pl.row_torque.resize(s.size());
   const bool by_second = pl.second_slot.size() == n;  // a list made by hand may have no such order
-#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs)
-  {
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+  on_team(static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs, [&](std::size_t t, std::size_t threads) {
     const std::size_t begin = detail::thread_start(pl, t, threads), end = detail::thread_start(pl, t + 1, threads);
     if (begin < end) {
       // Rows are summed in list order; a row without a touching pair sums to zero. `row` is the
@@ -210,7 +205,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
       }
       move_to_row(pl.first[end - 1] + 1);
     }
-  }
+  });
 }
 
 template <class Law>
@@ -220,8 +215,7 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
   // Every listed wall pair computes its gap (no cheap test rejects it, as for sphere pairs), so the
   // pass is body-sized work. On one thread, dem-bench's 2-thread run spent 5 % of its time in it with
   // the second thread waiting.
-#pragma omp parallel for schedule(static) if (n >= parallel_thresholds().bodies)
-  for (std::ptrdiff_t p = 0; p < n; ++p) {
+  for_each_index(n, n >= parallel_thresholds().bodies, [&](std::ptrdiff_t p) {
     const PlacedWall& w = ctx.walls[pl.first[p]];
     const std::uint32_t k = pl.second[p];
     ContactState& st = pl.state[p];
@@ -232,7 +226,7 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
         st = ContactState{};
         detail::clear_slot(pl, p);
       }
-      continue;
+      return;
     }
     ContactInput in;
     in.overlap = gap.overlap;
@@ -250,7 +244,7 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
     pl.torque_second[p] = gap.distance * in.normal.cross(f);
     pl.normal_force[p] = out.normal_force;
     pl.normal_stiffness[p] = out.kn;
-  }
+  });
 }
 
 template <class Law>

@@ -29,8 +29,10 @@ std::string BenchmarkResult::markdown() const {
   std::ostringstream md;
   md << std::setprecision(3);
   md << "## Blind benchmark of the discrepancy diagnosis\n\n"
-     << "| case | planted | diagnosis ranks first | finding | main parameter error | Eq. 1 reduction | pass | wall s |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+     << "Eq. 1 reduction: of the total (all curves); above the floor: of the part above the Eq. 1 error the true "
+        "model leaves against the same recordings (their noise and jitter), which decides the pass.\n\n"
+     << "| case | planted | diagnosis ranks first | finding | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
     md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism) << " | "
        << (c.diagnosis.ranking.candidates.empty() ? "-" : c.diagnosis.ranking.candidates.front().mechanism) << " | "
@@ -39,6 +41,9 @@ std::string BenchmarkResult::markdown() const {
     else md << "-";
     md << " | ";
     if (c.score.error_reduction) md << 100 * *c.score.error_reduction << " %";
+    else md << "-";
+    md << " | ";
+    if (c.score.reducible_reduction) md << 100 * *c.score.reducible_reduction << " %";
     else md << "-";
     md << " | " << (c.score.pass ? "yes" : "**no**") << " | " << c.wall_seconds << " |\n";
   }
@@ -79,13 +84,21 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
       make_concealed(generator, settings.base, c, settings.noise, settings.tests, dir / "recordings", dir / "truth.json");
     }
     VariantRunner runner(study, settings.specimen_model, settings.cache);
-    const Diagnosis d = diagnose(runner, settings.base, read_recordings(dir / "recordings"), settings.diagnosis);
+    const std::vector<Recording> recordings = read_recordings(dir / "recordings");
+    const Diagnosis d = diagnose(runner, settings.base, recordings, settings.diagnosis);
     write_atomically(dir / "diagnosis.json", [&](const std::filesystem::path& tmp) {
       std::ofstream(tmp) << d.to_json().dump(2) << "\n";
     });
     std::ifstream truth_in(dir / "truth.json");
     const nlohmann::json truth = nlohmann::json::parse(truth_in);
-    BenchmarkCaseResult r{c, d, score(d, truth), 0};
+    // The floor: the true model on the diagnosis's seeds (the scorer knows the truth; the diagnosis did not).
+    std::optional<CurveErrors> floor;
+    if (!c.mechanism.empty()) {
+      dem::ModelVariant true_model = settings.base;
+      dem::apply_mechanisms(true_model, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
+      floor = curve_errors(recordings, runner.run_all(true_model, settings.tests, settings.diagnosis.seeds));
+    }
+    BenchmarkCaseResult r{c, d, score(d, truth, floor), 0};
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     out.cases.push_back(std::move(r));
   }

@@ -110,10 +110,11 @@ nlohmann::json Score::to_json() const {
   nlohmann::json j = {{"null_case", null_case}, {"ranked_first", ranked_first}, {"pass", pass}, {"summary", summary}};
   if (parameter_error) j["parameter_error"] = *parameter_error;
   if (error_reduction) j["error_reduction"] = *error_reduction;
+  if (reducible_reduction) j["reducible_reduction"] = *reducible_reduction;
   return j;
 }
 
-Score score(const Diagnosis& d, const nlohmann::json& truth) {
+Score score(const Diagnosis& d, const nlohmann::json& truth, const std::optional<CurveErrors>& floor) {
   Score s;
   std::ostringstream why;
   why << std::setprecision(3);
@@ -133,8 +134,10 @@ Score score(const Diagnosis& d, const nlohmann::json& truth) {
   }
   if (d.errors_after && d.errors_before.total() > 0)
     s.error_reduction = 1.0 - d.errors_after->total() / d.errors_before.total();
-  s.pass = s.ranked_first && s.parameter_error && *s.parameter_error <= 0.25 && s.error_reduction &&
-           *s.error_reduction >= 0.5;
+  if (d.errors_after && floor && d.errors_before.total() > floor->total())
+    s.reducible_reduction = 1.0 - (d.errors_after->total() - floor->total()) / (d.errors_before.total() - floor->total());
+  const std::optional<double>& judged = floor ? s.reducible_reduction : s.error_reduction;
+  s.pass = s.ranked_first && s.parameter_error && *s.parameter_error <= 0.25 && judged && *judged >= 0.5;
   const std::string leader = d.ranking.candidates.empty() ? std::string("none") : d.ranking.candidates.front().mechanism;
   why << "planted " << planted << ": ";
   if (s.ranked_first)
@@ -145,6 +148,7 @@ Score score(const Diagnosis& d, const nlohmann::json& truth) {
     why << "not ranked first (" << leader << ")";
   if (s.parameter_error) why << ", main parameter off by " << 100 * *s.parameter_error << " %";
   if (s.error_reduction) why << ", Eq. 1 error reduced by " << 100 * *s.error_reduction << " %";
+  if (s.reducible_reduction) why << " (" << 100 * *s.reducible_reduction << " % of its part above the true model's)";
   s.summary = why.str();
   return s;
 }

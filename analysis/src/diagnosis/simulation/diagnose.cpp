@@ -30,17 +30,6 @@ std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings) {
   return tests;
 }
 
-std::vector<Recording> simulate(VariantRunner& runner, const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
-                                const std::vector<std::uint64_t>& seeds) {
-  std::vector<TestRequest> requests;
-  for (TestRequest t : tests)
-    for (std::uint64_t seed : seeds) {
-      t.seed = seed;
-      requests.push_back(t);
-    }
-  return runner.run_all(v, requests);
-}
-
 std::vector<Recording> of_kind(const std::vector<Recording>& all, TestKind kind, double load) {
   std::vector<Recording> out;
   for (const Recording& r : all)
@@ -121,7 +110,7 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   auto objective = [&](double log_value) {
     std::vector<Recording> runs;
     try {
-      runs = simulate(runner, variant_at(log_value).first, tests, settings.seeds);
+      runs = runner.run_all(variant_at(log_value).first, tests, settings.seeds);
     } catch (const SimulationFailed&) {
       ++stopped;
       return std::numeric_limits<double>::infinity();
@@ -196,7 +185,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
   const std::vector<TestRequest> tests = tests_of(recordings);
   const FeatureSettings features = feature_settings(runner.study());
   const FeatureTable measured = feature_table(recordings, features);
-  const std::vector<Recording> base_runs = simulate(runner, base, tests, settings.seeds);
+  const std::vector<Recording> base_runs = runner.run_all(base, tests, settings.seeds);
   const FeatureTable base_features = feature_table(base_runs, features);
 
   Diagnosis d;
@@ -218,7 +207,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
     if (on == base) continue;  // already switched on at its typical values: nothing to learn
     std::vector<Recording> runs;
     try {
-      runs = simulate(runner, on, tests, settings.seeds);
+      runs = runner.run_all(on, tests, settings.seeds);
     } catch (const SimulationFailed& e) {
       d.failed.push_back({m->name(), "sensitivity", e.what()});
       continue;
@@ -256,7 +245,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       d.fitted = fitted;
       for (const auto& [name, other] : refits)
         if (name != r.mechanism) d.alternatives.push_back(other.first);
-      const std::vector<Recording> after = simulate(runner, fitted, tests, settings.seeds);
+      const std::vector<Recording> after = runner.run_all(fitted, tests, settings.seeds);
       d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, features), settings.residuals));
       d.errors_after = curve_errors(recordings, after);
     }

@@ -101,6 +101,17 @@ std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const 
   return run_all(jobs);
 }
 
+std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
+                                              const std::vector<std::uint64_t>& seeds) {
+  std::vector<TestRequest> requests;
+  for (TestRequest t : tests)
+    for (std::uint64_t seed : seeds) {
+      t.seed = seed;
+      requests.push_back(t);
+    }
+  return run_all(v, requests);
+}
+
 std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
   const std::size_t n = jobs.size();
   std::vector<Recording> out(n);

@@ -44,11 +44,17 @@ struct Score {
   bool ranked_first = false;                 // planted mechanism first and a finding (null: no finding)
   std::optional<double> parameter_error;     // |fitted - true| / true of the main parameter
   std::optional<double> error_reduction;     // 1 - Eq. 1 total after / before
-  bool pass = false;                         // first, within 25 %, reduced by half; null: no finding
+  // The same above the floor (the Eq. 1 total the true model leaves against the recordings: sensor
+  // noise and the operator's jitter, which no model removes): 1 - (after - floor) / (before - floor).
+  std::optional<double> reducible_reduction;
+  // First, within 25 %, and the Eq. 1 error reduced by half: of the reducible part where a floor is
+  // known, else of the total. Null case: no finding.
+  bool pass = false;
   std::string summary;
   nlohmann::json to_json() const;
 };
 
-Score score(const Diagnosis& d, const nlohmann::json& truth);
+// floor: the true model's Eq. 1 errors against the recordings, if known.
+Score score(const Diagnosis& d, const nlohmann::json& truth, const std::optional<CurveErrors>& floor = std::nullopt);
 
 }  // namespace ballast::analysis::diagnosis

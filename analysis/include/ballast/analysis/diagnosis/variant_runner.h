@@ -55,6 +55,9 @@ class VariantRunner {
   };
   std::vector<Recording> run_all(const std::vector<Job>& jobs);
   std::vector<Recording> run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& requests);
+  // Every test on every seed (the tests' own seeds ignored), tests outermost.
+  std::vector<Recording> run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
+                                 const std::vector<std::uint64_t>& seeds);
 
   const Study& study() const { return study_; }
   int simulations() const { return simulations_; }  // run, not read from the cache

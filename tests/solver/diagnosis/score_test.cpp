@@ -1,0 +1,60 @@
+// The blind benchmark's scorer on a hand-made diagnosis: which Eq. 1 reduction decides the pass.
+#include <gtest/gtest.h>
+
+#include "ballast/analysis/diagnosis/concealed.h"
+
+namespace ballast::analysis::diagnosis {
+namespace {
+
+CurveErrors errors(double compression, double shear) {
+  CurveErrors e;
+  e.compression_path = compression;
+  e.shear_force[400] = shear;
+  return e;
+}
+
+// Frame compliance planted at 3e-7 m/N and found at 3.1e-7; the compression error falls from 0.08
+// to 0.02, the shear error (0.22: noise and jitter, the same for every model) stays.
+Diagnosis found_compliance() {
+  Diagnosis d;
+  d.ranking.finding = true;
+  d.ranking.candidates.push_back({"frame_compliance", 1, 1.0, 1.5, 0.99, 4.0, true});
+  Refit r;
+  r.mechanism = "frame_compliance";
+  r.names = {"compliance"};
+  r.values = {3.1e-7};
+  d.refit = r;
+  d.errors_before = errors(0.08, 0.22);
+  d.errors_after = errors(0.02, 0.22);
+  return d;
+}
+
+const nlohmann::json kTruth = {
+    {"mechanism", "frame_compliance"}, {"parameters", {{"compliance", 3e-7}}}, {"main_parameter", "compliance"}};
+
+TEST(DiagnosisScore, TheFloorTakesTheNoiseNoModelRemovesOutOfTheReduction) {
+  // The true model leaves 0.015 + 0.22: of the 0.065 above it, 0.06 was removed.
+  const Score s = score(found_compliance(), kTruth, errors(0.015, 0.22));
+  EXPECT_TRUE(s.ranked_first);
+  EXPECT_NEAR(*s.parameter_error, 0.1e-7 / 3e-7, 1e-12);
+  EXPECT_NEAR(*s.error_reduction, 1 - 0.24 / 0.30, 1e-12);
+  EXPECT_NEAR(*s.reducible_reduction, 1 - 0.005 / 0.065, 1e-12);
+  EXPECT_TRUE(s.pass);
+}
+
+TEST(DiagnosisScore, WithoutAFloorTheTotalDecides) {
+  const Score s = score(found_compliance(), kTruth);
+  EXPECT_FALSE(s.reducible_reduction.has_value());
+  EXPECT_NEAR(*s.error_reduction, 0.2, 1e-12);
+  EXPECT_FALSE(s.pass);
+}
+
+TEST(DiagnosisScore, NothingAboveTheFloorIsNoPass) {
+  // Recordings that the unchanged model already fits as well as the true one: nothing to reduce.
+  const Score s = score(found_compliance(), kTruth, errors(0.09, 0.22));
+  EXPECT_FALSE(s.reducible_reduction.has_value());
+  EXPECT_FALSE(s.pass);
+}
+
+}  // namespace
+}  // namespace ballast::analysis::diagnosis

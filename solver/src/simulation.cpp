@@ -327,68 +327,70 @@ void Simulation::integrate() {
   const auto chunks = static_cast<std::ptrdiff_t>((n + batch - 1) / batch);
   const std::ptrdiff_t threshold = (parallel_thresholds().bodies + batch - 1) / batch;
   const std::vector<Vec3>& reference = lists_.reference.sphere_position;
-  const double drift2 = max_over_indices(chunks, chunks >= threshold, [&](std::ptrdiff_t chunk) {
-    double chunk_drift2 = 0;
-    const std::size_t c0 = static_cast<std::size_t>(chunk) * batch, c1 = std::min(n, c0 + batch);
-    bool all_dynamic = true;
-    for (std::size_t c = c0; c < c1; ++c) {
-      const Vec3& x0 = clumps_.position[c];
-      Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-      const std::uint32_t end = clumps_.first_sphere[c] + clumps_.sphere_count[c];
-      for (std::uint32_t s = clumps_.first_sphere[c]; s < end; ++s) {
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        if (inc.first_begin[s] < inc.first_begin[s + 1]) {
-          f += sp.row_force[s];
-          t += sp.row_torque[s];
-        }
-        for (std::uint32_t q = inc.second_begin[s]; q < inc.second_begin[s + 1]; ++q) {
-          f -= sp.force_by_second[q];
-          t += sp.torque_by_second[q];
-        }
-        for (std::uint32_t p = inc.wall_begin[s]; p < inc.wall_begin[s + 1]; ++p) {
-          f -= wp.force[p];
-          t += wp.torque_second[p];
-        }
-        force += f;
-        torque += t + (spheres_.position[s] - x0).cross(f);
-      }
-      const double mass = clumps_.mass[c];
-      clumps_.force[c] = force + mass * g;
-      clumps_.torque[c] = torque;
-      if (!clumps_.dynamic[c]) {
-        all_dynamic = false;
-        continue;
-      }
-      Vec3 a = damp_gravity ? Vec3(force / mass + g) : Vec3(force / mass);
-      if (lambda > 0) damp_acceleration(a, clumps_.velocity[c], dt, lambda);
-      if (!damp_gravity) a += g;
-      clumps_.velocity[c] += dt * a;
-      if (lambda > 0) damp_torque(torque, clumps_.angular_velocity[c], lambda);
-      clumps_.angular_momentum[c] += dt * torque;
-    }
-    double rotation[9 * batch];
-    if (all_dynamic && c1 - c0 == batch) {
-      free_rotation<batch>(clumps_.orientation[c0].coeffs().data(), clumps_.angular_momentum[c0].data(),
-                           clumps_.inverse_inertia[c0].data(), dt, rotation, clumps_.angular_velocity[c0].data());
-    } else {
+  const double drift2 = max_over_shares(chunks, chunks >= threshold, [&](std::ptrdiff_t first, std::ptrdiff_t last) {
+    double share_drift2 = 0;
+    for (std::ptrdiff_t chunk = first; chunk < last; ++chunk) {
+      const std::size_t c0 = static_cast<std::size_t>(chunk) * batch, c1 = std::min(n, c0 + batch);
+      bool all_dynamic = true;
       for (std::size_t c = c0; c < c1; ++c) {
-        double* r = rotation + 9 * (c - c0);
-        if (clumps_.dynamic[c]) {
-          free_rotation<1>(clumps_.orientation[c].coeffs().data(), clumps_.angular_momentum[c].data(),
-                           clumps_.inverse_inertia[c].data(), dt, r, clumps_.angular_velocity[c].data());
-        } else {
-          kinematic_rotation(clumps_.orientation[c], clumps_.angular_velocity[c], dt);
-          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> as_matrix(r);
-          as_matrix = clumps_.orientation[c].toRotationMatrix();
+        const Vec3& x0 = clumps_.position[c];
+        Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+        const std::uint32_t end = clumps_.first_sphere[c] + clumps_.sphere_count[c];
+        for (std::uint32_t s = clumps_.first_sphere[c]; s < end; ++s) {
+          Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+          if (inc.first_begin[s] < inc.first_begin[s + 1]) {
+            f += sp.row_force[s];
+            t += sp.row_torque[s];
+          }
+          for (std::uint32_t q = inc.second_begin[s]; q < inc.second_begin[s + 1]; ++q) {
+            f -= sp.force_by_second[q];
+            t += sp.torque_by_second[q];
+          }
+          for (std::uint32_t p = inc.wall_begin[s]; p < inc.wall_begin[s + 1]; ++p) {
+            f -= wp.force[p];
+            t += wp.torque_second[p];
+          }
+          force += f;
+          torque += t + (spheres_.position[s] - x0).cross(f);
+        }
+        const double mass = clumps_.mass[c];
+        clumps_.force[c] = force + mass * g;
+        clumps_.torque[c] = torque;
+        if (!clumps_.dynamic[c]) {
+          all_dynamic = false;
+          continue;
+        }
+        Vec3 a = damp_gravity ? Vec3(force / mass + g) : Vec3(force / mass);
+        if (lambda > 0) damp_acceleration(a, clumps_.velocity[c], dt, lambda);
+        if (!damp_gravity) a += g;
+        clumps_.velocity[c] += dt * a;
+        if (lambda > 0) damp_torque(torque, clumps_.angular_velocity[c], lambda);
+        clumps_.angular_momentum[c] += dt * torque;
+      }
+      double rotation[9 * batch];
+      if (all_dynamic && c1 - c0 == batch) {
+        free_rotation<batch>(clumps_.orientation[c0].coeffs().data(), clumps_.angular_momentum[c0].data(),
+                             clumps_.inverse_inertia[c0].data(), dt, rotation, clumps_.angular_velocity[c0].data());
+      } else {
+        for (std::size_t c = c0; c < c1; ++c) {
+          double* r = rotation + 9 * (c - c0);
+          if (clumps_.dynamic[c]) {
+            free_rotation<1>(clumps_.orientation[c].coeffs().data(), clumps_.angular_momentum[c].data(),
+                             clumps_.inverse_inertia[c].data(), dt, r, clumps_.angular_velocity[c].data());
+          } else {
+            kinematic_rotation(clumps_.orientation[c], clumps_.angular_velocity[c], dt);
+            Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> as_matrix(r);
+            as_matrix = clumps_.orientation[c].toRotationMatrix();
+          }
         }
       }
+      for (std::size_t c = c0; c < c1; ++c) {
+        clumps_.position[c] += dt * clumps_.velocity[c];
+        const Eigen::Matrix3d rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation + 9 * (c - c0));
+        share_drift2 = std::max(share_drift2, place_members(clumps_, static_cast<std::uint32_t>(c), rot, spheres_, reference));
+      }
     }
-    for (std::size_t c = c0; c < c1; ++c) {
-      clumps_.position[c] += dt * clumps_.velocity[c];
-      const Eigen::Matrix3d rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation + 9 * (c - c0));
-      chunk_drift2 = std::max(chunk_drift2, place_members(clumps_, static_cast<std::uint32_t>(c), rot, spheres_, reference));
-    }
-    return chunk_drift2;
+    return share_drift2;
   });
   sphere_drift_ = std::sqrt(drift2);
 }

@@ -146,8 +146,10 @@ PairList carry_over(const std::vector<Candidate>& cand, const PairList& old, con
 double largest_sphere_displacement(const Spheres& s, const NeighbourReference& ref) {
   if (ref.sphere_position.size() != s.size()) return std::numeric_limits<double>::infinity();
   const auto n = static_cast<std::ptrdiff_t>(s.size());
-  return std::sqrt(max_over_indices(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t k) {
-    return (s.position[k] - ref.sphere_position[k]).squaredNorm();
+  return std::sqrt(max_over_shares(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    double d2 = 0;
+    for (std::ptrdiff_t k = begin; k < end; ++k) d2 = std::max(d2, (s.position[k] - ref.sphere_position[k]).squaredNorm());
+    return d2;
   }));
 }
 

@@ -30,10 +30,12 @@ class CreepingDamageLoop final : public ForceLoop {
  private:
   void creep(const ForceContext& ctx, PairList& pl) const {
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-    for_each_index(n, n >= min_parallel_pairs, [&](std::ptrdiff_t p) {
-      if (!(pl.normal_force[p] > 0)) return;
-      ContactState& s = pl.state[p];
-      s.radius = crept_radius(ctx.constants[pl.type[p]], s.radius, pl.normal_force[p], ctx.dt, params_);
+    for_shares(n, n >= min_parallel_pairs, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for (std::ptrdiff_t p = begin; p < end; ++p) {
+        if (!(pl.normal_force[p] > 0)) continue;
+        ContactState& s = pl.state[p];
+        s.radius = crept_radius(ctx.constants[pl.type[p]], s.radius, pl.normal_force[p], ctx.dt, params_);
+      }
     });
   }
 

@@ -20,31 +20,35 @@ class AbrasionLoop final : public ModifierLoop {
   void after_sphere_pairs(const ForceContext& ctx, PairList& pl) const override {
     const Spheres& s = ctx.spheres;
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-    for_each_index(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t p) {
-      ContactState& st = pl.state[p];
-      if (!pl.touching[p] || !st.sliding) return;
-      const std::uint32_t i = pl.first[p], j = pl.second[p];
-      const double overlap = s.radius[i] + s.radius[j] - (s.position[j] - s.position[i]).norm();
-      const Vec3 v = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], s.radius[i], s.velocity[j],
-                                               s.angular_velocity[j], s.radius[j], overlap, st.normal);
-      st.radius = worn_radius(ctx.constants[pl.type[p]], st, pl.normal_force[p], slip_speed(v, st.normal) * ctx.dt, params_);
+    for_shares(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for (std::ptrdiff_t p = begin; p < end; ++p) {
+        ContactState& st = pl.state[p];
+        if (!pl.touching[p] || !st.sliding) continue;
+        const std::uint32_t i = pl.first[p], j = pl.second[p];
+        const double overlap = s.radius[i] + s.radius[j] - (s.position[j] - s.position[i]).norm();
+        const Vec3 v = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], s.radius[i], s.velocity[j],
+                                                 s.angular_velocity[j], s.radius[j], overlap, st.normal);
+        st.radius = worn_radius(ctx.constants[pl.type[p]], st, pl.normal_force[p], slip_speed(v, st.normal) * ctx.dt, params_);
+      }
     });
   }
 
   void after_wall_pairs(const ForceContext& ctx, PairList& pl) const override {
     const Spheres& s = ctx.spheres;
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-    for_each_index(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t p) {
-      ContactState& st = pl.state[p];
-      if (!in_contact(st) || !st.sliding) return;
-      const PlacedWall& w = ctx.walls[pl.first[p]];
-      const std::uint32_t k = pl.second[p];
-      const double r = s.radius[k];
-      const WallGap gap = wall_gap(w, s.position[k], r);
-      const Vec3 v = detail::incident_velocity(wall_velocity_at(w, s.position[k] - gap.distance * gap.normal),
-                                               Vec3::Zero(), hertzian_wall_factor * r, s.velocity[k],
-                                               s.angular_velocity[k], r, gap.overlap, st.normal);
-      st.radius = worn_radius(ctx.constants[pl.type[p]], st, pl.normal_force[p], slip_speed(v, st.normal) * ctx.dt, params_);
+    for_shares(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for (std::ptrdiff_t p = begin; p < end; ++p) {
+        ContactState& st = pl.state[p];
+        if (!in_contact(st) || !st.sliding) continue;
+        const PlacedWall& w = ctx.walls[pl.first[p]];
+        const std::uint32_t k = pl.second[p];
+        const double r = s.radius[k];
+        const WallGap gap = wall_gap(w, s.position[k], r);
+        const Vec3 v = detail::incident_velocity(wall_velocity_at(w, s.position[k] - gap.distance * gap.normal),
+                                                 Vec3::Zero(), hertzian_wall_factor * r, s.velocity[k],
+                                                 s.angular_velocity[k], r, gap.overlap, st.normal);
+        st.radius = worn_radius(ctx.constants[pl.type[p]], st, pl.normal_force[p], slip_speed(v, st.normal) * ctx.dt, params_);
+      }
     });
   }
 

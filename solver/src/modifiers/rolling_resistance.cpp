@@ -33,9 +33,11 @@ class RollingResistanceLoop final : public ModifierLoop {
   // The wall is body 1 and does not turn; its moment is not recorded.
   void after_wall_pairs(const ForceContext& ctx, PairList& pl) const override {
     const auto n = static_cast<std::ptrdiff_t>(pl.size());
-    for_each_index(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t p) {
-      if (!in_contact(pl.state[p])) return;
-      pl.torque_second[p] -= step(ctx, pl, static_cast<std::size_t>(p), -ctx.spheres.angular_velocity[pl.second[p]]);
+    for_shares(n, n >= parallel_thresholds().pairs, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for (std::ptrdiff_t p = begin; p < end; ++p) {
+        if (!in_contact(pl.state[p])) continue;
+        pl.torque_second[p] -= step(ctx, pl, static_cast<std::size_t>(p), -ctx.spheres.angular_velocity[pl.second[p]]);
+      }
     });
   }
 

@@ -5,8 +5,8 @@
 // not depend on these settings; tests lower them to run small scenes through the parallel paths.
 // balance_by_cost chooses how threads split the contact pass (PairList::cost); dem-bench --split
 // times both ways.
-// A loop below its threshold does not enter OpenMP at all (on_team, for_each_index,
-// max_over_indices): libgomp ends every parallel region with a futex system call, even one whose
+// A loop below its threshold does not enter OpenMP at all (on_team, for_shares,
+// max_over_shares): libgomp ends every parallel region with a futex system call, even one whose
 // `if` clause left it a single thread, and a tiny-box diagnosis (one engine per core) spent 29 % of
 // its samples in libgomp and the kernel (perf, 2026-12-17).
 #include <algorithm>
@@ -41,27 +41,28 @@ void on_team(bool parallel, const Body& body) {
   body(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()));
 }
 
-// body(i) for i in [0, n), shared statically on a team when parallel.
+// body(begin, end) on contiguous shares of [0, n), one per thread of a team, or once as (0, n).
+// The loop lives in the body, which the compiler then sees whole, rather than one call of the body
+// per element.
 template <class Body>
-void for_each_index(std::ptrdiff_t n, bool parallel, const Body& body) {
-  if (!parallel) {
-    for (std::ptrdiff_t i = 0; i < n; ++i) body(i);
-    return;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) body(i);
+void for_shares(std::ptrdiff_t n, bool parallel, const Body& body) {
+  on_team(parallel, [&](std::size_t t, std::size_t threads) {
+    const auto share = [&](std::size_t k) { return static_cast<std::ptrdiff_t>(static_cast<std::size_t>(n) * k / threads); };
+    body(share(t), share(t + 1));
+  });
 }
 
-// The largest body(i) over [0, n), and 0 if there is none larger.
+// The largest of body(begin, end) over for_shares' shares of [0, n).
 template <class Body>
-double max_over_indices(std::ptrdiff_t n, bool parallel, const Body& body) {
+double max_over_shares(std::ptrdiff_t n, bool parallel, const Body& body) {
+  if (!parallel) return body(std::ptrdiff_t{0}, n);
   double m = 0;
-  if (!parallel) {
-    for (std::ptrdiff_t i = 0; i < n; ++i) m = std::max(m, body(i));
-    return m;
+#pragma omp parallel reduction(max : m)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num()), threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto share = [&](std::size_t k) { return static_cast<std::ptrdiff_t>(static_cast<std::size_t>(n) * k / threads); };
+    m = std::max(m, body(share(t), share(t + 1)));
   }
-#pragma omp parallel for schedule(static) reduction(max : m)
-  for (std::ptrdiff_t i = 0; i < n; ++i) m = std::max(m, body(i));
   return m;
 }
 

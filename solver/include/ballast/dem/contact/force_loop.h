@@ -215,35 +215,37 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
   // Every listed wall pair computes its gap (no cheap test rejects it, as for sphere pairs), so the
   // pass is body-sized work. On one thread, dem-bench's 2-thread run spent 5 % of its time in it with
   // the second thread waiting.
-  for_each_index(n, n >= parallel_thresholds().bodies, [&](std::ptrdiff_t p) {
-    const PlacedWall& w = ctx.walls[pl.first[p]];
-    const std::uint32_t k = pl.second[p];
-    ContactState& st = pl.state[p];
-    const double r = s.radius[k];
-    const WallGap gap = wall_gap(w, s.position[k], r);
-    if (!gap.valid || gap.overlap < 0) {
-      if (in_contact(st)) {  // the contact ends, and its history with it
-        st = ContactState{};
-        detail::clear_slot(pl, p);
+  for_shares(n, n >= parallel_thresholds().bodies, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t p = begin; p < end; ++p) {
+      const PlacedWall& w = ctx.walls[pl.first[p]];
+      const std::uint32_t k = pl.second[p];
+      ContactState& st = pl.state[p];
+      const double r = s.radius[k];
+      const WallGap gap = wall_gap(w, s.position[k], r);
+      if (!gap.valid || gap.overlap < 0) {
+        if (in_contact(st)) {  // the contact ends, and its history with it
+          st = ContactState{};
+          detail::clear_slot(pl, p);
+        }
+        continue;
       }
-      return;
+      ContactInput in;
+      in.overlap = gap.overlap;
+      in.normal = gap.normal;
+      const Vec3 wall_velocity = wall_velocity_at(w, s.position[k] - gap.distance * gap.normal);
+      const Vec3 v_rel = detail::incident_velocity(wall_velocity, Vec3::Zero(), hertzian_wall_factor * r,
+                                                   s.velocity[k], s.angular_velocity[k], r, in.overlap,
+                                                   in.normal);
+      detail::fill_kinematics(in, st, v_rel, s.velocity[k] - wall_velocity, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
+      in.reduced_mass = detail::reduced_mass(0.0, s.inverse_mass[k]);
+      const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
+      st.normal = in.normal;
+      const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
+      pl.force[p] = f;
+      pl.torque_second[p] = gap.distance * in.normal.cross(f);
+      pl.normal_force[p] = out.normal_force;
+      pl.normal_stiffness[p] = out.kn;
     }
-    ContactInput in;
-    in.overlap = gap.overlap;
-    in.normal = gap.normal;
-    const Vec3 wall_velocity = wall_velocity_at(w, s.position[k] - gap.distance * gap.normal);
-    const Vec3 v_rel = detail::incident_velocity(wall_velocity, Vec3::Zero(), hertzian_wall_factor * r,
-                                                 s.velocity[k], s.angular_velocity[k], r, in.overlap,
-                                                 in.normal);
-    detail::fill_kinematics(in, st, v_rel, s.velocity[k] - wall_velocity, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
-    in.reduced_mass = detail::reduced_mass(0.0, s.inverse_mass[k]);
-    const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
-    st.normal = in.normal;
-    const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
-    pl.force[p] = f;
-    pl.torque_second[p] = gap.distance * in.normal.cross(f);
-    pl.normal_force[p] = out.normal_force;
-    pl.normal_stiffness[p] = out.kn;
   });
 }
 

@@ -20,7 +20,8 @@ for b in "$base" "$new"; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$new/data/parse-recordings" --source surrogate --out "$work/recordings" > /dev/null
+"$new/data/parse-recordings" --source surrogate --out "$work/recordings" > "$work/parse.log" 2>&1 ||
+  { cat "$work/parse.log" >&2; exit 1; }
 run() {  # build label -> seconds
   rm -rf "$work/cache"
   local start end

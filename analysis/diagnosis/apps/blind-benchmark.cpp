@@ -20,10 +20,10 @@ int main(int argc, char** argv) {
   app.add_option("--config", config, "study configuration")->capture_default_str();
   app.add_option("--profile", profile, "profile of the study")->capture_default_str();
   app.add_option("--patch", patch_file, "JSON merge patch over the profile (e.g. analysis/diagnosis/tiny-profile.json)");
-  app.add_option("--model", model, "the study's model the diagnosis starts from")->capture_default_str();
+  app.add_option("--model", model, "the study's model the diagnosis starts from, where a case names none")->capture_default_str();
   app.add_option("--cases", cases_file,
-                 "JSON {\"cases\": [{\"name\", \"mechanism\", \"parameters\"}], \"steps\": {...}, "
-                 "\"mechanisms\": [...]}, e.g. analysis/diagnosis/blind-cases.json")
+                 "JSON {\"cases\": [{\"name\", \"mechanism\", \"parameters\", \"model\" (default: --model)}], "
+                 "\"steps\": {...}, \"mechanisms\": [...]}, e.g. analysis/diagnosis/blind-cases.json")
       ->required();
   app.add_option("--tests", tests, "compression | all (compression and shear at every normal load)")->capture_default_str();
   app.add_option("--seeds", seeds, "specimen seeds of the diagnosis's simulations")->capture_default_str();
@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
     s.specimen_model = model;
     s.base = model_variant(study, model);
     for (const auto& c : spec.at("cases"))
-      s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object())});
+      s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object()),
+                         c.value("model", "")});
     s.diagnosis.steps = spec.value("steps", nlohmann::json::object());
     if (spec.contains("mechanisms")) s.diagnosis.mechanisms = spec.at("mechanisms").get<std::vector<std::string>>();
     s.diagnosis.seeds = seeds;

@@ -11,5 +11,5 @@ ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ball
 # A parallel batch of forward runs against one run at a time, and runs that stop, on the tiny box:
 # about a minute.
 ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp LIBS ballast_diagnosis_sim)
-# The blind benchmark's scorer on hand-made diagnoses.
-ballast_add_test(diagnosis_score_test SOURCES score_test.cpp LIBS ballast_diagnosis_sim)
+# The blind benchmark's scorer on hand-made diagnoses, and its checks of the cases before any simulation.
+ballast_add_test(diagnosis_score_test SOURCES score_test.cpp blind_cases_test.cpp LIBS ballast_diagnosis_sim)

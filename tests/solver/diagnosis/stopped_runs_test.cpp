@@ -23,11 +23,12 @@ void collapse(dem::ModelVariant& v) {
 }
 
 // A frame compliance (no simulation of its own: the runner adds the deflection to the base run)
-// whose variant collapses where `stops(value)`.
+// whose variant collapses where `stops(value)`. Its second parameter does nothing and is never
+// fitted, so the criterion must not charge for it.
 class CollapsingCompliance : public dem::Mechanism {
  public:
   std::vector<dem::MechanismParameter> parameters(const dem::ModelVariant&) const override {
-    return {{"compliance", "compliance", kStep, 1e-12, 1e-3}};
+    return {{"compliance", "compliance", kStep, 1e-12, 1e-3}, {"unused", "dimensionless", 1, 0, 2}};
   }
   std::string description() const override { return "a test double"; }
   void apply(dem::ModelVariant& v, std::span<const double> values) const override {
@@ -149,6 +150,7 @@ TEST(DiagnosisStoppedRuns, CandidatesWhoseRunsStopAreReportedAndLeftOutOfTheRank
   EXPECT_EQ(failure_of(d, "collapses_when_strong"), nullptr);
   ASSERT_EQ(d.ranking.candidates.size(), 1u);
   EXPECT_EQ(d.ranking.candidates.front().mechanism, "collapses_when_strong");
+  EXPECT_EQ(d.ranking.candidates.front().parameters, 1u);  // only the compliance is fitted
 
   // Its refit met the collapse, counted it as worst and ended at a value that runs.
   ASSERT_TRUE(d.refit.has_value()) << d.ranking.reason;

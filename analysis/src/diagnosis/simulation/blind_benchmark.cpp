@@ -34,7 +34,8 @@ std::string BenchmarkResult::markdown() const {
      << "| case | planted | diagnosis ranks first | finding | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
-    md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism) << " | "
+    md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism)
+       << (c.planted.model.empty() ? "" : " on " + c.planted.model) << " | "
        << (c.diagnosis.ranking.candidates.empty() ? "-" : c.diagnosis.ranking.candidates.front().mechanism) << " | "
        << (c.diagnosis.ranking.finding ? "yes" : "no") << " | ";
     if (c.score.parameter_error) md << 100 * *c.score.parameter_error << " %";
@@ -57,6 +58,7 @@ nlohmann::json BenchmarkResult::to_json() const {
   for (const auto& c : cases)
     j["cases"].push_back({{"case", c.planted.name},
                           {"planted", c.planted.mechanism},
+                          {"model", c.planted.model},
                           {"parameters", c.planted.parameters},
                           {"score", c.score.to_json()},
                           {"diagnosis", c.diagnosis.to_json()},
@@ -67,11 +69,19 @@ nlohmann::json BenchmarkResult::to_json() const {
 BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& settings) {
   // Every case's plant and every candidate is checked before the first simulation, so that a typo in
   // the last case does not cost the runs of the others.
-  for (const ConcealedCase& c : settings.cases)
-    if (!c.mechanism.empty()) {
-      dem::ModelVariant planted = settings.base;
-      dem::apply_mechanisms(planted, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
+  auto base_of = [&](const ConcealedCase& c) {
+    if (c.model.empty()) return settings.base;
+    try {
+      return model_variant(study, c.model);
+    } catch (const ConfigError& e) {
+      throw ConfigError("concealed case '" + c.name + "': " + e.what());
     }
+  };
+  for (const ConcealedCase& c : settings.cases) {
+    dem::ModelVariant planted = base_of(c);
+    if (!c.mechanism.empty())
+      dem::apply_mechanisms(planted, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
+  }
   for (const std::string& name : settings.diagnosis.mechanisms) dem::find_mechanism(name);
   BenchmarkResult out;
   for (std::size_t k = 0; k < settings.cases.size(); ++k) {
@@ -79,13 +89,15 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     std::cerr << "blind-benchmark: case " << k + 1 << " of " << settings.cases.size() << ", '" << c.name << "'\n";
     const auto started = std::chrono::steady_clock::now();
     const std::filesystem::path dir = settings.work / c.name;
+    const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;
+    const dem::ModelVariant base = base_of(c);
     {
-      VariantRunner generator(study, settings.specimen_model, settings.cache);
-      make_concealed(generator, settings.base, c, settings.noise, settings.tests, dir / "recordings", dir / "truth.json");
+      VariantRunner generator(study, specimen_model, settings.cache);
+      make_concealed(generator, base, c, settings.noise, settings.tests, dir / "recordings", dir / "truth.json");
     }
-    VariantRunner runner(study, settings.specimen_model, settings.cache);
+    VariantRunner runner(study, specimen_model, settings.cache);
     const std::vector<Recording> recordings = read_recordings(dir / "recordings");
-    const Diagnosis d = diagnose(runner, settings.base, recordings, settings.diagnosis);
+    const Diagnosis d = diagnose(runner, base, recordings, settings.diagnosis);
     write_atomically(dir / "diagnosis.json", [&](const std::filesystem::path& tmp) {
       std::ofstream(tmp) << d.to_json().dump(2) << "\n";
     });
@@ -94,7 +106,7 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     // The floor: the true model on the diagnosis's seeds (the scorer knows the truth; the diagnosis did not).
     std::optional<CurveErrors> floor;
     if (!c.mechanism.empty()) {
-      dem::ModelVariant true_model = settings.base;
+      dem::ModelVariant true_model = base;
       dem::apply_mechanisms(true_model, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
       floor = curve_errors(recordings, runner.run_all(true_model, settings.tests, settings.diagnosis.seeds));
     }

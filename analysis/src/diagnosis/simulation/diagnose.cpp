@@ -213,7 +213,10 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       continue;
     }
     const FeatureTable f = feature_table(runs, features);
-    signatures.push_back(signature(m->name(), m->parameters(base).size(), d.residuals, base_features, f));
+    // One parameter is fitted per candidate (the amplitude here, the main parameter in the refit; the
+    // others stay at their steps), so the criterion charges one: counting the unfitted ones too put
+    // contact yielding (sigma_max, beta) behind plate tilt on the HM model although it fitted better.
+    signatures.push_back(signature(m->name(), 1, d.residuals, base_features, f));
   }
   d.ranking = rank(d.residuals, signatures, settings.rank);
 

@@ -4,7 +4,7 @@
 // residual's t. Each candidate is fitted as amplitude x signature (amplitude >= 0: a mechanism adds
 // its effect, it cannot be switched on negatively), and ranked by an information criterion:
 //   criterion = sum (t_i - a d_i)^2 + k ln N
-// with k the mechanism's parameter count and N the number of features (BIC), against the null
+// with k the number of parameters the fit adjusts and N the number of features (BIC), against the null
 // model's sum t_i^2. There is a finding only if some feature is outside the scatter (|t| above
 // t_threshold) and the best candidate beats the null by at least `evidence` (6 on the BIC scale
 // is "strong evidence", Kass & Raftery 1995).

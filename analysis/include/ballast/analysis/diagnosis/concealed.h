@@ -20,6 +20,7 @@ struct ConcealedCase {
   std::string name;                                   // e.g. "creep"
   std::string mechanism;                              // "" for the null case
   nlohmann::json parameters = nlohmann::json::object();  // as apply_mechanisms takes them
+  std::string model;  // the study's model planted on and diagnosed from; "" for the benchmark's
 };
 
 struct ConcealmentNoise {

@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
       provenance << "**Computed from surrogate recordings** (bundled stand-ins for the measurements, "
                     "data/README.md), not from the measured ones.\n\n";
     if (!(onto == ComparisonScale{}))
-      provenance << "Recordings carried onto the '" << study.profile << "' profile's box: forces x " << onto.force
+      provenance << "Recordings carried onto the '" << study.profile << "' profile's box"
+                 << (patch_file.empty() ? "" : " as " + patch_file + " patches it") << ": forces x " << onto.force
                  << ", vertical path x " << onto.vertical << ", shear path x " << onto.horizontal << ".\n\n";
     VariantRunner runner(study, model, cache);
     const Diagnosis d = diagnose(runner, model_variant(study, model), measured, s);

@@ -6,6 +6,7 @@
 // by SolverDeterminism; this tiny box lies below the engine's parallel thresholds.) On the tiny box
 // of analysis/diagnosis/tiny-profile.json.
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -33,6 +34,19 @@ TEST(DiagnosisVariantRunner, ABatchInParallelEqualsOneRunAtATime) {
       EXPECT_EQ(r.values(c), batch[k].values(c)) << k << " " << c;
     }
   }
+}
+
+// Every test is built on a specimen of its own, as in the laboratory: compression on the repeat's
+// seed, each shear load on another; the same request always on the same one.
+TEST(DiagnosisVariantRunner, EveryTestOfARepeatHasItsOwnSpecimen) {
+  const TestRequest compression{TestKind::compression, 0, 7}, shear_10{TestKind::shear, 10e3, 7},
+      shear_20{TestKind::shear, 20e3, 7}, shear_10_next{TestKind::shear, 10e3, 8};
+  EXPECT_EQ(specimen_seed(compression), 7u);
+  const std::set<std::uint64_t> seeds = {specimen_seed(compression), specimen_seed(shear_10), specimen_seed(shear_20),
+                                         specimen_seed(shear_10_next)};
+  EXPECT_EQ(seeds.size(), 4u);
+  EXPECT_EQ(specimen_seed(shear_10), specimen_seed(TestRequest{TestKind::shear, 10e3, 7}));
+  EXPECT_NE(specimen_seed(shear_10), specimen_seed(TestRequest{TestKind::shear, 10e3 + 1, 7}));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -71,6 +72,16 @@ VariantRunner::VariantRunner(Study study, std::string specimen_model, std::files
   if (!cache_.empty()) std::filesystem::create_directories(cache_);
 }
 
+std::uint64_t specimen_seed(const TestRequest& r) {
+  if (r.kind == TestKind::compression) return r.seed;
+  // splitmix64's finaliser (Steele et al. 2014) over seed and load, so nearby seeds and loads give
+  // unrelated specimens.
+  std::uint64_t z = r.seed + 0x9E3779B97F4A7C15ull * (1 + static_cast<std::uint64_t>(std::llround(r.normal_load)));
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 const dem::Simulation& VariantRunner::specimen(std::uint64_t seed) {
   if (auto found = specimens_.find(seed); found != specimens_.end()) return found->second;
   const dem::SpecimenSettings settings = dem::specimen_settings(study_, specimen_model_, seed);
@@ -131,7 +142,8 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
     specimen_side.frame_compliance = 0;
     keys[k] = {{"variant", specimen_side.to_json()}, {"plan", plan.to_json()},
                {"specimen", specimen_model_},        {"recipe", study_.resolved["specimen"]},
-               {"seed", job.request.seed},           {"code", code_version()}};
+               {"seed", job.request.seed},           {"specimen_seed", specimen_seed(job.request)},
+               {"code", code_version()}};
     hashes[k] = hash_of(keys[k].dump());
     if (const std::optional<Recording> found = cached(hashes[k], keys[k])) {
       out[k] = *found;
@@ -141,7 +153,7 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
     } else if (std::find(hashes.begin(), hashes.begin() + static_cast<std::ptrdiff_t>(k), hashes[k]) ==
                hashes.begin() + static_cast<std::ptrdiff_t>(k)) {
       misses.push_back(k);
-      specimen(job.request.seed);  // made here, one at a time: the parallel runs below only read them
+      specimen(specimen_seed(job.request));  // made here, one at a time: the parallel runs below only read them
     }
   }
   // The runs are independent: one per thread, each engine on one OpenMP thread of its own. Plain
@@ -171,7 +183,7 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
         const auto started = std::chrono::steady_clock::now();
         dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
         setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
-        dem::RiggedTest test = dem::rig_test(specimens_.at(job.request.seed), setup);
+        dem::RiggedTest test = dem::rig_test(specimens_.at(specimen_seed(job.request)), setup);
         Recording rec;
         try {
           rec = dem::run_test(std::move(test), plans[k], control).recording;

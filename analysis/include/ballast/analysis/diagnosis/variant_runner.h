@@ -22,8 +22,16 @@ namespace ballast::analysis::diagnosis {
 struct TestRequest {
   TestKind kind = TestKind::compression;
   double normal_load = 0;  // N, shear tests
-  std::uint64_t seed = 1;  // of the specimen
+  std::uint64_t seed = 1;  // the repeat: its specimen's seed is specimen_seed(*this)
 };
+
+// The seed of the specimen a test runs on. In the laboratory every test is built afresh, so the
+// shear tests of one repeat at different normal loads share no specimen, and neither do they here:
+// the residuals' chi-square takes features of different tests as independent. With one specimen
+// for every load, a specimen that happened to jam across the shear plane raised phi at all three
+// loads at once (a false finding on the tiny box's null case, measured). A compression test runs on
+// the seed itself; a shear test on a mix of the seed and its normal load in newtons.
+std::uint64_t specimen_seed(const TestRequest& r);
 
 // A forward run stopped by the specimen's physics (a sphere left the box, the plate force is not
 // finite): the variant is unfit, not the input. The message names the test, the seed and why.

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     else if (tests != "compression")
       throw ConfigError("--tests: expected compression or all, got '" + tests + "'");
     VariantRunner runner(study, model, cache);
-    const ConcealedCase c{mechanism.empty() ? "null" : mechanism, mechanism, nlohmann::json::parse(params)};
+    const ConcealedCase c{mechanism.empty() ? "null" : mechanism, mechanism, nlohmann::json::parse(params), ""};
     make_concealed(runner, model_variant(study, model), c, noise, requests, out, truth);
     std::printf("make-concealed: %d simulations, recordings in %s\n", runner.simulations(), out.c_str());
     return 0;

@@ -34,7 +34,7 @@ TEST(DiagnosisBlind, ReducedBenchmark) {
   s.work = std::filesystem::temp_directory_path() / ("diagnosis-blind-" + std::to_string(getpid()));
   s.base = model_variant(study, "calcite_cdm");
   for (const auto& c : spec.at("cases"))
-    s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object())});
+    s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object()), ""});
   s.diagnosis.steps = spec.at("steps");
   s.diagnosis.mechanisms = spec.at("mechanisms").get<std::vector<std::string>>();
   s.diagnosis.seeds = {1, 2};

@@ -201,7 +201,7 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
         rec.meta.test_kind = job.request.kind;
         rec.meta.normal_load = job.request.normal_load;
         rec.meta.repeat = static_cast<int>(job.request.seed);
-        rec.meta.seed = job.request.seed;
+        rec.meta.seed = specimen_seed(job.request);  // the repeat is job.request.seed
         rec.meta.parameters = keys[k];
         rec.meta.code_version = code_version();
         out[k] = std::move(rec);

@@ -2,7 +2,6 @@
 // is planted on and diagnosed from (contact yielding is planted on the Hertz-Mindlin model, the other
 // mechanisms on the CDM, in one run); one that names a model the study lacks must stop the run at
 // once, naming the case and the model, with nothing written.
-#include <fstream>
 #include <unistd.h>
 
 #include <gtest/gtest.h>

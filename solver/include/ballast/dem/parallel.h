@@ -41,14 +41,18 @@ void on_team(bool parallel, const Body& body) {
   body(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()));
 }
 
+// Where share k of `threads` equal contiguous shares of [0, n) starts (k = threads: n).
+inline std::ptrdiff_t share_start(std::ptrdiff_t n, std::size_t k, std::size_t threads) {
+  return static_cast<std::ptrdiff_t>(static_cast<std::size_t>(n) * k / threads);
+}
+
 // body(begin, end) on contiguous shares of [0, n), one per thread of a team, or once as (0, n).
 // The loop lives in the body, which the compiler then sees whole, rather than one call of the body
 // per element.
 template <class Body>
 void for_shares(std::ptrdiff_t n, bool parallel, const Body& body) {
   on_team(parallel, [&](std::size_t t, std::size_t threads) {
-    const auto share = [&](std::size_t k) { return static_cast<std::ptrdiff_t>(static_cast<std::size_t>(n) * k / threads); };
-    body(share(t), share(t + 1));
+    body(share_start(n, t, threads), share_start(n, t + 1, threads));
   });
 }
 
@@ -60,8 +64,7 @@ double max_over_shares(std::ptrdiff_t n, bool parallel, const Body& body) {
 #pragma omp parallel reduction(max : m)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num()), threads = static_cast<std::size_t>(omp_get_num_threads());
-    const auto share = [&](std::size_t k) { return static_cast<std::ptrdiff_t>(static_cast<std::size_t>(n) * k / threads); };
-    m = std::max(m, body(share(t), share(t + 1)));
+    m = std::max(m, body(share_start(n, t, threads), share_start(n, t + 1, threads)));
   }
   return m;
 }

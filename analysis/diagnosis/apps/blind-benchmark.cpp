@@ -7,6 +7,7 @@
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
 #include "ballast/atomic_file.h"
+#include "refit_options.h"
 
 using namespace ballast;
 using namespace ballast::analysis::diagnosis;
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--plant-seeds", plant_seeds, "specimen seeds of the concealed recordings")->capture_default_str();
   app.add_option("--work", work, "output folder (per case: recordings, truth.json, diagnosis.json)")->capture_default_str();
   app.add_option("--report", report, "Markdown section to write (for make-report --section)");
+  DiagnosisSettings diagnosis;
+  add_refit_options(app, diagnosis);
   CLI11_PARSE(app, argc, argv);
   try {
     nlohmann::json patch = nlohmann::json::object();
@@ -43,6 +46,7 @@ int main(int argc, char** argv) {
     if (!cin_) throw ConfigError(cases_file + ": cannot open");
     const nlohmann::json spec = nlohmann::json::parse(cin_);
     BenchmarkSettings s;
+    s.diagnosis = diagnosis;
     s.work = work;
     s.cache = std::filesystem::path(work) / "cache";
     s.specimen_model = model;

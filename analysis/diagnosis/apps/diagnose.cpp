@@ -9,6 +9,7 @@
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
 #include "ballast/analysis/recording_scale.h"
 #include "ballast/atomic_file.h"
+#include "refit_options.h"
 
 using namespace ballast;
 using namespace ballast::analysis::diagnosis;
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("--mechanisms", mechanisms, "candidates (default: every registered one that applies)");
   app.add_option("--steps", steps_file, "JSON of sensitivity steps per mechanism, e.g. {\"frame_compliance\": {\"compliance\": 1e-7}}");
   app.add_flag("--no-refit", no_refit, "rank only");
+  DiagnosisSettings s;
+  add_refit_options(app, s);
   app.add_option("--recordings-scale", recordings_scale,
                  "profile: carry full-scale recordings onto the profile's box by the inverse of its comparison "
                  "scales (forces / area ratio, paths / height and length ratios); none: take them as they are")
@@ -51,7 +54,6 @@ int main(int argc, char** argv) {
       patch = nlohmann::json::parse(in);
     }
     const Study study = load_study_patched(config, profile, patch);
-    DiagnosisSettings s;
     s.seeds = seeds;
     s.mechanisms = mechanisms;
     s.refit_enabled = !no_refit;

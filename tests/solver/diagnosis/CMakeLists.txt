@@ -8,8 +8,8 @@ ballast_add_test(diagnosis_units_test SOURCES features_test.cpp residuals_test.c
 ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_test.cpp abrasion_test.cpp LIBS ballast_solver)
 # The reduced blind benchmark runs dozens of DEM tests: minutes on an idle 2-core machine, more under load.
 ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ballast_diagnosis_sim LABELS long TIMEOUT 3600)
-# A parallel batch of forward runs against one run at a time, and runs that stop, on the tiny box:
-# about a minute.
-ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp LIBS ballast_diagnosis_sim)
+# A parallel batch of forward runs against one run at a time, runs that stop and further refits, on
+# the tiny box: about a minute.
+ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp further_refits_test.cpp LIBS ballast_diagnosis_sim)
 # The blind benchmark's scorer on hand-made diagnoses, and its checks of the cases before any simulation.
 ballast_add_test(diagnosis_score_test SOURCES score_test.cpp blind_cases_test.cpp LIBS ballast_diagnosis_sim)

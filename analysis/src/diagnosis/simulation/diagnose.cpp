@@ -118,8 +118,10 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
     return chi_square_with_weights_of(before, feature_table(runs, features));
   };
   // The amplitude's guess can be far off (the signature is linear in the strength, the effect need
-  // not be: creep's guess was 5.6 times off), so the refit looks first at 4^-2 ... 4^2 times it.
-  const double guess = std::log(values[0]) + std::log(std::clamp(amplitude, 0.05, 20.0)) / main.strength_exponent;
+  // not be: creep's guess was 5.6 times off), so the refit looks first at 4^-2 ... 4^2 times it. A
+  // signature that explained nothing gives no guess: the scan is then round the step.
+  const double scale = amplitude > 0 ? std::clamp(amplitude, 0.05, 20.0) : 1.0;
+  const double guess = std::log(values[0]) + std::log(scale) / main.strength_exponent;
   const Minimum min = line_minimum(objective, guess, std::log(4.0), 2, std::log(std::max(main.lo, 1e-300)),
                                    std::log(main.hi), settings.refit);
   if (!std::isfinite(min.value)) return std::nullopt;
@@ -224,12 +226,29 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
                                     [&](const Residual& r) { return std::abs(r.t) > settings.rank.t_threshold; });
   if (mismatch && settings.refit_enabled) {
     // The best-ranked candidate not yet refitted is refitted while fewer than refit_candidates
-    // have been, and after that while it leads: the finding is always a refitted candidate.
+    // have been, and after that while it leads: the finding is always a refitted candidate. Then
+    // the rest, while no refit has explained enough (refit_while_left).
     std::map<std::string, std::pair<Refit, dem::ModelVariant>> refits;
+    const auto least_left = [&] {
+      double left = 1;
+      for (const auto& [name, r] : refits) left = std::min(left, r.first.chi2_after / r.first.chi2_before);
+      return left;
+    };
     while (true) {
       const auto& cs = d.ranking.candidates;
-      const auto next = std::find_if(cs.begin(), cs.end(), [](const Candidate& c) { return !c.refitted && c.amplitude > 0; });
-      if (next == cs.end() || (refits.size() >= settings.refit_candidates && next != cs.begin())) break;
+      const auto first_unrefitted = [&](bool with_zero_amplitude) {
+        return std::find_if(cs.begin(), cs.end(), [&](const Candidate& c) {
+          return !c.refitted && (with_zero_amplitude || c.amplitude > 0);
+        });
+      };
+      auto next = first_unrefitted(false);
+      if (next == cs.end() || (refits.size() >= settings.refit_candidates && next != cs.begin())) {
+        const bool further = settings.refit_while_left > 0 && refits.size() < settings.refit_max &&
+                             least_left() > settings.refit_while_left;
+        if (!further) break;
+        next = first_unrefitted(true);
+        if (next == cs.end()) break;
+      }
       const auto k = static_cast<std::size_t>(next - cs.begin());
       const std::string name = next->mechanism;
       auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, d.residuals,

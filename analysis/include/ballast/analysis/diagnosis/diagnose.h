@@ -46,6 +46,13 @@ struct DiagnosisSettings {
   MinimiseSettings refit{1.0, 0.1, 12};
   bool refit_enabled = true;
   std::size_t refit_candidates = 2;  // refitted and ranked again at least (and the leader always)
+  // Further candidates, in ranking order and those whose signature explained nothing among them,
+  // are refitted while every refit so far leaves more than this share of the chi-square, up to
+  // refit_max refits in all: a signature is linear in the strength, and an effect that its step
+  // hardly shows (rolling resistance on the tiny box: 0.7 % explained at 0.1, phi 20 -> 65 deg at
+  // 0.4) is otherwise never tried. 0 turns it off.
+  double refit_while_left = 0.5;
+  std::size_t refit_max = 4;
 };
 
 // The paper's Eq. 1 between the medians of recordings and simulations.

@@ -1,0 +1,16 @@
+#pragma once
+// The refit's command-line options, the same in diagnose and blind-benchmark.
+#include <CLI/CLI.hpp>
+
+#include "ballast/analysis/diagnosis/diagnose.h"
+
+inline void add_refit_options(CLI::App& app, ballast::analysis::diagnosis::DiagnosisSettings& s) {
+  app.add_option("--refit-while-left", s.refit_while_left,
+                 "after the first candidates, refit further ones (those whose signature explained nothing "
+                 "included) while every refit leaves more than this share of the chi-square; 0: off")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--refit-max", s.refit_max, "most candidates refitted when refitting further ones")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "ballast/analysis/error.h"
@@ -25,10 +26,17 @@ SampleGroup window_group(std::span<const double> force, std::span<const double> 
   return g;
 }
 
-double slope_over(std::vector<SampleGroup> groups, const std::string& what, const std::string& name) {
+// Nothing where no branch has two samples in the window: a specimen that gave way during a
+// branch (a 40-clump box under Hertz-Mindlin dropped from 397 N to zero) leaves that feature out
+// for that test rather than ending the diagnosis.
+std::optional<double> slope_over(std::vector<SampleGroup> groups) {
   std::erase_if(groups, [](const SampleGroup& g) { return g.x.size() < 2; });
-  if (groups.empty()) throw AnalysisError(name + ": no branch has two samples for the " + what);
+  if (groups.empty()) return std::nullopt;
   return common_slope(groups);
+}
+
+double median_over(const std::vector<double>& v, std::size_t begin, std::size_t end) {
+  return median(std::span<const double>(v).subspan(begin, end - begin));
 }
 
 std::string load_key(double newtons) {
@@ -60,7 +68,8 @@ std::map<std::string, double> compression_features(const Recording& r, const Fea
   std::map<std::string, double> f;
   f["initial_path"] = m.initial_path;
   std::vector<SampleGroup> low, high, unloading;
-  std::vector<double> creep;
+  std::vector<double> creep, tilt_gained;
+  const std::vector<double>* tilt = r.has(channel::plate_tilt) ? &r.values(channel::plate_tilt) : nullptr;
   for (std::size_t c = 0; c < m.cycles.size(); ++c) {
     const LoadingCycle& cycle = m.cycles[c];
     if (c > 0) {  // the first branch is the virgin one, whose path the initial_path feature covers
@@ -75,12 +84,22 @@ std::map<std::string, double> compression_features(const Recording& r, const Fea
     std::size_t hold_end = cycle.peak;
     while (hold_end + 1 < next && force[hold_end + 1] >= 0.98 * peak) ++hold_end;
     creep.push_back(path[hold_end] - path[hold_start]);
+    if (tilt) {
+      // Medians of the angle over the top hold and over the trough before it: the sensors' noise
+      // lifts both alike, so their difference has none of the bias a noisy angle's size has.
+      std::size_t trough_end = cycle.trough;
+      while (trough_end + 1 < cycle.peak && force[trough_end + 1] <= force[cycle.trough] + 0.02 * top) ++trough_end;
+      std::size_t trough_start = cycle.trough;
+      while (trough_start > 0 && force[trough_start - 1] <= force[cycle.trough] + 0.02 * top) --trough_start;
+      tilt_gained.push_back(median_over(*tilt, hold_start, hold_end + 1) - median_over(*tilt, trough_start, trough_end + 1));
+    }
   }
-  f["loading_slope_low"] = slope_over(low, "reloading slope at 20-50 % of the top force", name);
-  f["loading_slope_high"] = slope_over(high, "reloading slope at 60-95 % of the top force", name);
-  f["unloading_slope"] = slope_over(unloading, "unloading slope at 30-90 % of the top force", name);
+  for (const auto& [key, groups] : {std::pair{"loading_slope_low", &low}, {"loading_slope_high", &high},
+                                    {"unloading_slope", &unloading}})
+    if (const std::optional<double> slope = slope_over(*groups)) f[key] = *slope;
   f["hold_creep"] = median(creep);
   if (!m.settlements.empty()) f["settlement"] = median(m.settlements);
+  if (!tilt_gained.empty()) f["plate_tilt"] = median(tilt_gained);
   return f;
 }
 
@@ -104,6 +123,20 @@ std::map<std::string, double> shear_features(const Recording& r, const FeatureSe
   if (shear_path.back() - s0 >= s.shear.hi) {
     f["friction_angle"] = secant_friction_angle(shear_path, shear_force, normal_load_of(r, name), s.shear);
     f["dilation_angle"] = dilation_angle(shear_path, dilation, s.shear);
+    if (r.has(channel::plate_tilt)) {
+      // Median over the metric window less the median over the first fiftieth of the path, as in
+      // compression: free of the noise's bias.
+      std::size_t start_end = 0, window_begin = 0, window_end = 0;
+      for (std::size_t k = 0; k < shear_path.size(); ++k) {
+        const double at = shear_path[k] - s0;
+        if (at <= 0.02 * s.shear_path_end) start_end = k + 1;
+        if (at < s.shear.lo) window_begin = k + 1;
+        if (at <= s.shear.hi) window_end = k + 1;
+      }
+      const std::vector<double>& tilt = r.values(channel::plate_tilt);
+      if (start_end > 0 && window_end > window_begin)
+        f["plate_tilt"] = median_over(tilt, window_begin, window_end) - median_over(tilt, 0, start_end);
+    }
   }
   return f;
 }
@@ -157,6 +190,7 @@ FeatureDescription describe_feature(const std::string& key) {
       {"initial_contraction", {"initial contraction in shear", "largest contraction", "mm", 1e3}},
       {"dilation_onset", {"dilation onset", "shear path at the largest contraction", "mm", 1e3}},
       {"dilation_angle", {"dilation", "dilation angle psi", "deg", deg}},
+      {"plate_tilt", {"tilt of the loading plate", "angle gained under load", "mrad", 1e3}},
       {"friction_angle_trend", {"trend of phi with the normal load", "change of phi", "deg/kN", deg * 1e3}},
       {"dilation_angle_trend", {"trend of psi with the normal load", "change of psi", "deg/kN", deg * 1e3}},
   };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ballast/dem/control/tilt_seat.h"
 #include "ballast/dem/protocols/inertial_number.h"
 
 namespace ballast::dem {
@@ -17,6 +18,7 @@ void Recorder::for_each_channel(Self& r, Fn fn) {
     fn(channel::shear_path, r.shear_path_);
     fn(channel::shear_force, r.shear_force_);
   }
+  fn(channel::plate_tilt, r.plate_tilt_);
   fn(channel::yielding_ratio, r.yielding_ratio_);
   fn(channel::sliding_ratio, r.sliding_ratio_);
   fn(channel::mean_contact_force, r.mean_contact_force_);
@@ -60,6 +62,7 @@ void Recorder::sample(const Simulation& sim, const Rig& rig) {
     shear_path_.push_back(sim.wall_group(rig.lower).displacement.x() - lower_zero_);
     shear_force_.push_back(upper.force.x() + plate.force.x());
   }
+  plate_tilt_.push_back(tilt_of(plate).norm());
   yielding_ratio_.push_back(stats.yielding_ratio);
   sliding_ratio_.push_back(stats.sliding_ratio);
   mean_contact_force_.push_back(stats.mean_normal_force);

@@ -77,6 +77,43 @@ TEST(DiagnosisFeatures, CompressionPhasesHaveTheSlopesTheCurveWasBuiltWith) {
   EXPECT_NEAR(f.at("initial_path"), 0.98 * top / k_virgin, 1e-12);  // the virgin branch to 98 % of its peak
 }
 
+// The plate turns in proportion to the force, above a constant angle that stands for the sensors'
+// noise floor: the feature is the turn from the trough to the top hold, without the floor (the
+// median over cycles: the three reloadings from `trough`, not the virgin branch from 0).
+TEST(DiagnosisFeatures, PlateTiltIsTheTurnFromTroughToTopLoadWithoutTheFloor) {
+  const Curve c = cycles();
+  constexpr double floor = 3e-5, per_newton = 2e-6;  // rad, rad/N
+  std::vector<double> tilt;
+  for (double f : c.f) tilt.push_back(floor + per_newton * f);
+  Recording r = compression_recording(c);
+  EXPECT_FALSE(compression_features(r, settings(), "synthetic").contains("plate_tilt"));
+  r.set(channel::plate_tilt, "rad", tilt);
+  EXPECT_NEAR(compression_features(r, settings(), "synthetic").at("plate_tilt"), per_newton * (top - trough), 1e-15);
+  r.set(channel::plate_tilt, "rad", std::vector<double>(c.f.size(), floor));
+  EXPECT_EQ(compression_features(r, settings(), "synthetic").at("plate_tilt"), 0.0);
+}
+
+// A test whose specimen gave way through every reloading branch (the force falls from the first
+// sample above the trough to zero) has no reloading slopes, and still its other features.
+TEST(DiagnosisFeatures, ASlopeWithoutTwoSamplesIsLeftOut) {
+  Curve c;
+  double path = 0;
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    for (double f = cycle == 0 ? 0 : trough; f <= top + 1e-9; f += cycle == 0 ? 25 : top - trough) {
+      path += 25 / k_virgin;
+      c.add(f, path);
+    }
+    for (int k = 1; k <= 10; ++k) c.add(top, path + creep * k / 10.0);
+    path += creep;
+    for (double f = top - 25; f >= trough - 1e-9; f -= 25) c.add(f, path -= 25 / k_unload);
+  }
+  const auto f = compression_features(compression_recording(c), settings(), "synthetic");
+  EXPECT_FALSE(f.contains("loading_slope_low"));
+  EXPECT_FALSE(f.contains("loading_slope_high"));
+  EXPECT_NEAR(f.at("unloading_slope"), k_unload, 1e-6 * k_unload);
+  EXPECT_NEAR(f.at("hold_creep"), creep, 1e-12);
+}
+
 TEST(DiagnosisFeatures, ShearFeaturesOfAPiecewiseLinearTest) {
   const double normal = 2000, k = 4e5, plateau = 5e-3, contraction = 0.5e-3, onset = 2e-3, tan_psi = 0.2;
   std::vector<double> s, q, z, n;
@@ -101,6 +138,16 @@ TEST(DiagnosisFeatures, ShearFeaturesOfAPiecewiseLinearTest) {
   EXPECT_NEAR(f.at("dilation_onset"), onset, 1e-12);
   EXPECT_NEAR(f.at("dilation_angle"), std::atan(tan_psi), 1e-9);
   EXPECT_NEAR(f.at("friction_angle"), std::atan(k * plateau / normal), 1e-9);
+  EXPECT_FALSE(f.contains("plate_tilt"));
+
+  // Tilting at a constant rate over the path above a floor: the turn between the first fiftieth of
+  // the path (0-0.6 mm, median 0.3 mm) and the metric window (15-25 mm, median 20 mm), to within
+  // half a sample spacing (whether the sample at 0.6 mm falls inside is a matter of rounding).
+  constexpr double floor = 3e-5, per_metre = 0.1;  // rad, rad/m
+  std::vector<double> tilt;
+  for (double x : s) tilt.push_back(floor + per_metre * x);
+  r.set(channel::plate_tilt, "rad", tilt);
+  EXPECT_NEAR(shear_features(r, settings(), "synthetic").at("plate_tilt"), per_metre * (20e-3 - 0.3e-3), per_metre * 0.05e-3 + 1e-12);
 }
 
 TEST(DiagnosisFeatures, TableKeysByTestAndLoadAndTrendsAcrossLoads) {

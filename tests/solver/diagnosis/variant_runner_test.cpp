@@ -5,6 +5,7 @@
 // compression showed an initial path of 44 mm instead of 1 mm. That bug is covered where it was,
 // by SolverDeterminism; this tiny box lies below the engine's parallel thresholds.) On the tiny box
 // of analysis/diagnosis/tiny-profile.json.
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -34,6 +35,25 @@ TEST(DiagnosisVariantRunner, ABatchInParallelEqualsOneRunAtATime) {
       EXPECT_EQ(r.values(c), batch[k].values(c)) << k << " " << c;
     }
   }
+}
+
+// The rig records the plate's tilt as the laboratory's four sensors give it: exactly level without
+// a tilt seat, turned with one: at 1e-3 rad/(N m) the plate on seed 1's specimen turned by up to
+// 0.011 rad (measured); 1e-4 rad, four times the concealed rig's sensor noise in the angle, is the
+// floor asserted.
+TEST(DiagnosisVariantRunner, ThePlateTiltIsRecordedAndZeroWithoutASeat) {
+  const std::string src = BALLAST_SOURCE_DIR;
+  std::ifstream patch(src + "/analysis/diagnosis/tiny-profile.json");
+  const Study study = load_study_patched(src + "/config/paper.json", "quick", nlohmann::json::parse(patch));
+  dem::ModelVariant level = model_variant(study, "calcite_cdm"), seated = level;
+  seated.plate_tilt_compliance = 1e-3;
+  VariantRunner runner(study, "calcite_cdm", "");
+  const TestRequest compression{TestKind::compression, 0, 1};
+  const std::vector<double> flat = runner.run(level, compression).values(channel::plate_tilt);
+  ASSERT_FALSE(flat.empty());
+  EXPECT_EQ(*std::max_element(flat.begin(), flat.end()), 0.0);
+  const std::vector<double> turned = runner.run(seated, compression).values(channel::plate_tilt);
+  EXPECT_GT(*std::max_element(turned.begin(), turned.end()), 1e-4);
 }
 
 // Every test is built on a specimen of its own, as in the laboratory: compression on the repeat's

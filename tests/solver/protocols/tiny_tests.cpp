@@ -65,7 +65,7 @@ TEST(TinyCompression, HoldsEveryLevelKeepsTheSpheresInAndRecordsTheSchema) {
   EXPECT_GT(hold_samples, 70u);
   EXPECT_LT(worst, 0.01);
   EXPECT_EQ(escapes, 0u);
-  expect_schema(r.recording, {channel::time, channel::normal_force, channel::vertical_path, channel::yielding_ratio,
+  expect_schema(r.recording, {channel::time, channel::normal_force, channel::vertical_path, channel::plate_tilt, channel::yielding_ratio,
                               channel::sliding_ratio, channel::mean_contact_force, channel::porosity,
                               channel::inertial_number});
   const auto& f = r.recording.values(channel::normal_force);
@@ -90,7 +90,7 @@ TEST(TinyShear, HoldsTheNormalLoadWhileShearingKeepsTheSpheresInAndRecordsTheSch
   EXPECT_LT(servo.avalanche_samples, rec.length() / 10);  // 8 of 167 samples when written
   EXPECT_EQ(escapes, 0u);
   expect_schema(rec, {channel::time, channel::normal_force, channel::vertical_path, channel::shear_path,
-                      channel::shear_force, channel::yielding_ratio, channel::sliding_ratio,
+                      channel::shear_force, channel::plate_tilt, channel::yielding_ratio, channel::sliding_ratio,
                       channel::mean_contact_force, channel::porosity, channel::inertial_number});
   const auto& s = rec.values(channel::shear_path);
   EXPECT_DOUBLE_EQ(s.front(), 0.0);

@@ -28,6 +28,21 @@ void add_noise(Recording& r, const char* name, double sd, std::mt19937_64& rng) 
   r.set(name, r.channel(name).unit, std::move(v));
 }
 
+// The plate's tilt as four noisy position sensors give it: each sensor deviates by twice the
+// deviation of their mean, and the slope of the plane through sensors at +-a along an axis by that
+// over 2 a; the angle is the size of the two slopes, so the noise lifts it even where the plate is
+// level (the features take differences for that reason).
+void add_tilt_noise(Recording& r, double path_noise, double sensor_offset, std::mt19937_64& rng) {
+  if (!r.has(channel::plate_tilt) || !(path_noise > 0)) return;
+  std::normal_distribution<double> noise(0.0, path_noise / sensor_offset);
+  std::vector<double> v = r.values(channel::plate_tilt);
+  for (double& x : v) {
+    const double along = x + noise(rng);
+    x = std::hypot(along, noise(rng));
+  }
+  r.set(channel::plate_tilt, r.channel(channel::plate_tilt).unit, std::move(v));
+}
+
 void write_json(const std::filesystem::path& path, const nlohmann::json& j) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp);
@@ -77,6 +92,7 @@ void make_concealed(VariantRunner& runner, const dem::ModelVariant& base, const 
       add_noise(r, channel::normal_force, noise.force_noise * top, rng);
       add_noise(r, channel::vertical_path, noise.path_noise, rng);
       add_noise(r, channel::shear_force, noise.force_noise * top, rng);
+      add_tilt_noise(r, noise.path_noise, study.specimen.box.length / 3, rng);
       const int repeat = static_cast<int>(k + 1);
       r.meta = RecordingMeta{};
       r.meta.source = Source::surrogate;

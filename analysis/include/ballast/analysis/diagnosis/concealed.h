@@ -26,7 +26,9 @@ struct ConcealedCase {
 struct ConcealmentNoise {
   std::vector<std::uint64_t> seeds = {101, 102, 103};  // specimens: the repeat scatter
   double force_noise = 1e-3;    // standard deviation, fraction of the top compression level
-  double path_noise = 0.5e-6;   // m, standard deviation of the position sensors' mean
+  double path_noise = 0.5e-6;   // m, standard deviation of the position sensors' mean; the four
+                                // sensors, a third of the box's length off its centre, give the
+                                // plate's tilt with it
   double level_jitter = 0.01;   // standard deviation of each level, fraction of it
   double hold_jitter = 0.1;     // holds last (1 +- this, uniform) times their nominal duration
   std::uint64_t noise_seed = 7;

@@ -9,12 +9,16 @@
 //   unloading_slope     [N/m] common slope of the unloading branches at 30-90 % F_top
 //   hold_creep          [m]   median over cycles of the path gained from 98 % of the peak to the peak's end
 //   settlement          [m]   median path increment between cycles at the settlement force
+//   plate_tilt          [rad] median over cycles of the plate's tilt in the top hold less that in
+//                             the trough before it (where the recording has the channel)
 // Shear (per test at one normal load; s = shear path, path_end its planned end):
 //   initial_shear_slope [N/m] slope of shear force over s for s < path_end/10
 //   friction_angle      [rad] phi, the secant friction angle over the metric window
 //   initial_contraction [m]   the largest contraction before dilation
 //   dilation_onset      [m]   s where the contraction is largest
 //   dilation_angle      [rad] psi over the metric window
+//   plate_tilt          [rad] the plate's tilt over the metric window less that over the first
+//                             fiftieth of the path (where the recording has the channel)
 // Trends with the normal load (from the per-load means): friction_angle_trend, dilation_angle_trend
 // [rad/N], the change between the smallest and the largest load per newton.
 #include <map>
@@ -39,7 +43,8 @@ struct FeatureSettings {
 // planned shear path (for the paper exactly 15-25 kN, 17.5 kN, 15-25 mm).
 FeatureSettings feature_settings(const Study& study);
 
-// One value per feature name (see above) for one test. Throws AnalysisError naming `name`.
+// One value per feature name (see above) for one test; a slope no branch has two samples for is
+// left out. Throws AnalysisError naming `name` where the test has no cycles or too short a path.
 std::map<std::string, double> compression_features(const Recording& r, const FeatureSettings& s, const std::string& name);
 std::map<std::string, double> shear_features(const Recording& r, const FeatureSettings& s, const std::string& name);
 

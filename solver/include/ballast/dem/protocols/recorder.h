@@ -1,7 +1,9 @@
 #pragma once
 // Samples a running test into the results schema's channels (common/include/ballast/recording.h):
 //   time [s] simulated; normal_force [N] on the plate; vertical_path [m] = the plate's descent since
-//   recording began (positive = settlement, so dilation in the shear test is negative);
+//   recording began (positive = settlement, so dilation in the shear test is negative); plate_tilt
+//   [rad] = the angle between the plate and the horizontal (zero unless it sits on a tilt seat; the
+//   laboratory's four position sensors give the same angle, data/parse_recording.h);
 //   yielding_ratio, sliding_ratio [1], mean_contact_force [N] (the engine's contact statistics);
 //   porosity [1] = 1 - solid volume / (box area x plate height); inertial_number [1]
 //   (inertial_number.h): the largest over the windows that watch() closed since the previous sample;
@@ -56,7 +58,7 @@ class Recorder {
   double plate_zero_ = 0, lower_zero_ = 0;      // m, group displacements when recording began
   double last_time_ = 0, last_plate_ = 0, last_lower_ = 0;  // at the end of the last window
   double peak_inertial_ = 0;                                // over this interval's windows so far
-  std::vector<double> time_, normal_force_, vertical_path_, shear_path_, shear_force_, yielding_ratio_,
+  std::vector<double> time_, normal_force_, vertical_path_, shear_path_, shear_force_, plate_tilt_, yielding_ratio_,
       sliding_ratio_, mean_contact_force_, porosity_, inertial_number_;
 };
 

@@ -7,7 +7,8 @@
 inline void add_refit_options(CLI::App& app, ballast::analysis::diagnosis::DiagnosisSettings& s) {
   app.add_option("--refit-while-left", s.refit_while_left,
                  "after the first candidates, refit further ones (those whose signature explained nothing "
-                 "included) while every refit leaves more than this share of the chi-square; 0: off")
+                 "included) while every refit leaves more than this share of the chi-square, e.g. 0.5; 0: off (each "
+                 "further refit is another chance to fit the chaos of the simulations)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--refit-max", s.refit_max, "most candidates refitted when refitting further ones")

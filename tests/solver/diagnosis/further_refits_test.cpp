@@ -1,8 +1,9 @@
 // A mechanism whose effect its sensitivity step does not show must still be found: a signature is
 // linear in the strength, and on the tiny box rolling resistance's step (0.1) explained 0.7 % of
 // what the planted 0.4 did (phi 20 -> 65 deg), so the refit, which took the ranking's first two
-// candidates, never tried it. While no refit explains half of the chi-square, further candidates
-// are refitted, those whose signature explained nothing among them (from their step).
+// candidates, never tried it. On request (refit_while_left; off by default, diagnose.h says why),
+// further candidates are refitted while no refit explains that share of the chi-square, those
+// whose signature explained nothing among them (from their step).
 // The candidates are test doubles registered in this binary only, both frame compliances (the
 // runner adds the deflection to the base run, so they cost no simulation of their own); the
 // "recordings" are the diagnosis's own specimens seen through a frame of 1e-6 m/N, so that the
@@ -80,6 +81,7 @@ class DiagnosisFurtherRefits : public ::testing::Test {
 };
 
 TEST_F(DiagnosisFurtherRefits, AMechanismItsStepMisrepresentsIsRefittedWhenNoRefitExplainsHalf) {
+  settings_.refit_while_left = 0.5;
   const Diagnosis d = diagnose(*runner_, base_, recordings_, settings_);
   EXPECT_EQ(d.ranking.candidates.size(), 2u);
   ASSERT_TRUE(d.refit.has_value()) << d.ranking.reason;
@@ -94,8 +96,8 @@ TEST_F(DiagnosisFurtherRefits, AMechanismItsStepMisrepresentsIsRefittedWhenNoRef
   EXPECT_GT(d.alternatives.front().chi2_after, settings_.refit_while_left * d.alternatives.front().chi2_before);
 }
 
-TEST_F(DiagnosisFurtherRefits, SwitchedOffOnlyTheRankingsCandidatesAreRefitted) {
-  settings_.refit_while_left = 0;
+TEST_F(DiagnosisFurtherRefits, OffByDefaultOnlyTheRankingsCandidatesAreRefitted) {
+  ASSERT_EQ(settings_.refit_while_left, 0.0);
   const Diagnosis d = diagnose(*runner_, base_, recordings_, settings_);
   EXPECT_FALSE(candidate(d, "wrong_way_at_its_step").refitted);
   EXPECT_EQ(candidate(d, "wrong_way_at_its_step").amplitude, 0.0);

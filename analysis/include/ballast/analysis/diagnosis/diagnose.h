@@ -50,8 +50,11 @@ struct DiagnosisSettings {
   // are refitted while every refit so far leaves more than this share of the chi-square, up to
   // refit_max refits in all: a signature is linear in the strength, and an effect that its step
   // hardly shows (rolling resistance on the tiny box: 0.7 % explained at 0.1, phi 20 -> 65 deg at
-  // 0.4) is otherwise never tried. 0 turns it off.
-  double refit_while_left = 0.5;
+  // 0.4) is otherwise never tried. Off (0) by default: each refit is a minimum over simulations
+  // that chaos rerolls, so every further candidate is another chance to fit noise. In a null case
+  // on denser specimens four refits ran (640 simulations) and the best left 21.1 of 35.9, a
+  // finding by the criterion; that wants a check on seeds the refit did not see first.
+  double refit_while_left = 0;
   std::size_t refit_max = 4;
 };
 

@@ -6,8 +6,9 @@
 //      (common specimens, so the signature is the mechanism's and not the specimens'), and rank
 //      (attribution.h);
 //   3. if some feature lies outside the scatter, refit the main parameter of the ranking's first
-//      candidates, and of further ones while no refit explains half (line_minimum.h along its logarithm, first at 4^-2 ... 4^2 times the value the
-//      ranking's amplitude gives, which can be far off: 5.6 times for creep, measured), stopping
+//      candidates, on request further ones (refit_while_left): line_minimum.h along its
+//      logarithm, first at 4^-2 ... 4^2 times the value the ranking's amplitude gives (which can
+//      be far off: 5.6 times for creep, measured), stopping
 //      when the bracket's chi-squares agree within the scatter (1) or it has narrowed to 10 % of
 //      the parameter, and rank them again on the chi-square their refitted
 //      simulations leave: a signature is linear in the mechanism's strength, its effect need not be

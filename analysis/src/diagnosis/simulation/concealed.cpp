@@ -75,6 +75,10 @@ void make_concealed(VariantRunner& runner, const dem::ModelVariant& base, const 
   const double top = *std::max_element(study.compression.levels.begin(), study.compression.levels.end());
   nlohmann::json index = {{"source", "surrogate"}, {"files", nlohmann::json::object()}};
   std::mt19937_64 rng(noise.noise_seed);
+  // The tilt's noise draws from a stream of its own, so that recording the tilt left every other
+  // channel's noise and the operator's jitter as they were.
+  std::seed_seq tilt_seed{noise.noise_seed, std::uint64_t{1}};
+  std::mt19937_64 tilt_rng(tilt_seed);
   std::normal_distribution<double> level(1.0, noise.level_jitter);
   std::uniform_real_distribution<double> hold(1.0 - noise.hold_jitter, 1.0 + noise.hold_jitter);
   for (const TestRequest& nominal : tests) {
@@ -92,7 +96,7 @@ void make_concealed(VariantRunner& runner, const dem::ModelVariant& base, const 
       add_noise(r, channel::normal_force, noise.force_noise * top, rng);
       add_noise(r, channel::vertical_path, noise.path_noise, rng);
       add_noise(r, channel::shear_force, noise.force_noise * top, rng);
-      add_tilt_noise(r, noise.path_noise, study.specimen.box.length / 3, rng);
+      add_tilt_noise(r, noise.path_noise, study.specimen.box.length / 3, tilt_rng);
       const int repeat = static_cast<int>(k + 1);
       r.meta = RecordingMeta{};
       r.meta.source = Source::surrogate;

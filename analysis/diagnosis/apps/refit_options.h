@@ -14,4 +14,8 @@ inline void add_refit_options(CLI::App& app, ballast::analysis::diagnosis::Diagn
   app.add_option("--refit-max", s.refit_max, "most candidates refitted when refitting further ones")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--held-out-seeds", s.held_out_seeds,
+                 "specimen seeds the refit does not see: the base and every refitted variant are simulated on them "
+                 "too, and the finding is the candidate that beats the unchanged model there (none: the refit's "
+                 "own minimum decides, which chaos biases low)");
 }

@@ -18,11 +18,6 @@ double mean_of(const FeatureTable& t, const std::string& key, bool* found) {
   return sum / static_cast<double>(it->second.size());
 }
 
-// BIC: the chi-square left plus k ln N for k parameters and N features.
-double criterion_of(double chi2, std::size_t parameters, std::size_t features) {
-  return chi2 + static_cast<double>(parameters) * std::log(static_cast<double>(features));
-}
-
 // Sorts the candidates by criterion and says whether the best one is a finding.
 void decide(const std::vector<Residual>& residuals, const RankSettings& settings, Ranking& out) {
   out.finding = false;
@@ -49,6 +44,10 @@ void decide(const std::vector<Residual>& residuals, const RankSettings& settings
 }
 
 }  // namespace
+
+double criterion(double chi2, std::size_t parameters, std::size_t features) {
+  return chi2 + static_cast<double>(parameters) * std::log(static_cast<double>(features));
+}
 
 Signature signature(const std::string& mechanism, std::size_t parameters, const std::vector<Residual>& residuals,
                     const FeatureTable& base, const FeatureTable& switched_on) {
@@ -84,7 +83,7 @@ Ranking rank(const std::vector<Residual>& residuals, const std::vector<Signature
       c.chi2 += left * left;
     }
     c.explained = out.null_chi2 > 0 ? 1.0 - c.chi2 / out.null_chi2 : 0.0;
-    c.criterion = criterion_of(c.chi2, c.parameters, residuals.size());
+    c.criterion = criterion(c.chi2, c.parameters, residuals.size());
     out.candidates.push_back(c);
   }
   decide(residuals, settings, out);
@@ -96,7 +95,7 @@ void take_refitted(Ranking& ranking, std::size_t k, double chi2, const std::vect
   Candidate& c = ranking.candidates.at(k);
   c.chi2 = chi2;
   c.explained = ranking.null_chi2 > 0 ? 1.0 - chi2 / ranking.null_chi2 : 0.0;
-  c.criterion = criterion_of(chi2, c.parameters, residuals.size());
+  c.criterion = criterion(chi2, c.parameters, residuals.size());
   c.refitted = true;
   decide(residuals, settings, ranking);
 }

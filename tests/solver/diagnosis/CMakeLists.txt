@@ -4,12 +4,13 @@ if(NOT TARGET ballast_diagnosis)
   add_subdirectory(${PROJECT_SOURCE_DIR}/analysis/diagnosis ${PROJECT_BINARY_DIR}/analysis/diagnosis)
 endif()
 ballast_add_test(diagnosis_units_test SOURCES features_test.cpp residuals_test.cpp attribution_test.cpp
-  line_minimum_test.cpp LIBS ballast_diagnosis)
+  line_minimum_test.cpp held_out_test.cpp LIBS ballast_diagnosis)
 ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_test.cpp abrasion_test.cpp LIBS ballast_solver)
 # The reduced blind benchmark runs dozens of DEM tests: minutes on an idle 2-core machine, more under load.
 ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ballast_diagnosis_sim LABELS long TIMEOUT 3600)
 # A parallel batch of forward runs against one run at a time, runs that stop and further refits, on
 # the tiny box: about a minute.
-ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp further_refits_test.cpp LIBS ballast_diagnosis_sim)
+ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp further_refits_test.cpp
+  held_out_refit_test.cpp LIBS ballast_diagnosis_sim)
 # The blind benchmark's scorer on hand-made diagnoses, and its checks of the cases before any simulation.
 ballast_add_test(diagnosis_score_test SOURCES score_test.cpp blind_cases_test.cpp LIBS ballast_diagnosis_sim)

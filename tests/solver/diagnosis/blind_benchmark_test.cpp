@@ -9,27 +9,19 @@
 // in analysis/diagnosis/blind-cases-tiny.json.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "tiny_study.h"
 
 namespace ballast::analysis::diagnosis {
 namespace {
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  return nlohmann::json::parse(in);
-}
-
 TEST(DiagnosisBlind, ReducedBenchmark) {
-  const std::string src = BALLAST_SOURCE_DIR;
-  const Study study =
-      load_study_patched(src + "/config/paper.json", "quick", read_json(src + "/analysis/diagnosis/tiny-profile.json"));
-  const nlohmann::json spec = read_json(src + "/analysis/diagnosis/blind-cases-tiny.json");
+  const Study study = tiny_study();
+  const nlohmann::json spec = read_source_json("analysis/diagnosis/blind-cases-tiny.json");
   BenchmarkSettings s;
   s.work = std::filesystem::temp_directory_path() / ("diagnosis-blind-" + std::to_string(getpid()));
   s.base = model_variant(study, "calcite_cdm");

@@ -9,11 +9,11 @@
 // "recordings" are the diagnosis's own specimens seen through a frame of 1e-6 m/N, so that the
 // answer is exact. On the tiny box of analysis/diagnosis/tiny-profile.json, compression only.
 #include <algorithm>
-#include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "tiny_study.h"
 #include "ballast/analysis/diagnosis/diagnose.h"
 
 namespace ballast::analysis::diagnosis {
@@ -62,9 +62,7 @@ const Candidate& candidate(const Diagnosis& d, const std::string& mechanism) {
 class DiagnosisFurtherRefits : public ::testing::Test {
  protected:
   void SetUp() override {
-    const std::string src = BALLAST_SOURCE_DIR;
-    std::ifstream patch(src + "/analysis/diagnosis/tiny-profile.json");
-    study_ = load_study_patched(src + "/config/paper.json", "quick", nlohmann::json::parse(patch));
+    study_ = tiny_study();
     base_ = model_variant(study_, "calcite_cdm");
     runner_.emplace(study_, "calcite_cdm", "");
     dem::ModelVariant planted = base_;

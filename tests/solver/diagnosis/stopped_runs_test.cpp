@@ -6,12 +6,12 @@
 // binary only; each stops by collapsing the ballast: at a Young's modulus of 1 Pa the spheres'
 // weight pushes them through the floor in the first steps. On the tiny box of
 // analysis/diagnosis/tiny-profile.json, compression only.
-#include <fstream>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "tiny_study.h"
 #include "ballast/analysis/diagnosis/diagnose.h"
 
 namespace ballast::analysis::diagnosis {
@@ -66,12 +66,6 @@ class RunsOnlyAtItsStep final : public CollapsingCompliance {
 BALLAST_REGISTER_MECHANISM(AlwaysCollapses);
 BALLAST_REGISTER_MECHANISM(CollapsesWhenStrong);
 BALLAST_REGISTER_MECHANISM(RunsOnlyAtItsStep);
-
-Study tiny_study() {
-  const std::string src = BALLAST_SOURCE_DIR;
-  std::ifstream patch(src + "/analysis/diagnosis/tiny-profile.json");
-  return load_study_patched(src + "/config/paper.json", "quick", nlohmann::json::parse(patch));
-}
 
 std::filesystem::path scratch(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("ballast-" + name + "-" + std::to_string(getpid()));

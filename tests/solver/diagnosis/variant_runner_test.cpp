@@ -6,20 +6,18 @@
 // by SolverDeterminism; this tiny box lies below the engine's parallel thresholds.) On the tiny box
 // of analysis/diagnosis/tiny-profile.json.
 #include <algorithm>
-#include <fstream>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "tiny_study.h"
 
 namespace ballast::analysis::diagnosis {
 namespace {
 
 TEST(DiagnosisVariantRunner, ABatchInParallelEqualsOneRunAtATime) {
-  const std::string src = BALLAST_SOURCE_DIR;
-  std::ifstream patch(src + "/analysis/diagnosis/tiny-profile.json");
-  const Study study = load_study_patched(src + "/config/paper.json", "quick", nlohmann::json::parse(patch));
+  const Study study = tiny_study();
   const dem::ModelVariant v = model_variant(study, "calcite_cdm");
   const std::vector<TestRequest> requests = {{TestKind::compression, 0, 1}, {TestKind::compression, 0, 2},
                                              {TestKind::shear, study.shear.normal_loads.front(), 1}};
@@ -42,9 +40,7 @@ TEST(DiagnosisVariantRunner, ABatchInParallelEqualsOneRunAtATime) {
 // 0.011 rad (measured); 1e-4 rad, four times the concealed rig's sensor noise in the angle, is the
 // floor asserted.
 TEST(DiagnosisVariantRunner, ThePlateTiltIsRecordedAndZeroWithoutASeat) {
-  const std::string src = BALLAST_SOURCE_DIR;
-  std::ifstream patch(src + "/analysis/diagnosis/tiny-profile.json");
-  const Study study = load_study_patched(src + "/config/paper.json", "quick", nlohmann::json::parse(patch));
+  const Study study = tiny_study();
   dem::ModelVariant level = model_variant(study, "calcite_cdm"), seated = level;
   seated.plate_tilt_compliance = 1e-3;
   VariantRunner runner(study, "calcite_cdm", "");

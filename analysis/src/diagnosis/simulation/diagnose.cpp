@@ -138,6 +138,41 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   return std::pair{r, fitted};
 }
 
+using Refits = std::map<std::string, std::pair<Refit, dem::ModelVariant>>;
+
+// The base and each refitted variant on the held-out seeds, against the recordings.
+HeldOut held_out_of(VariantRunner& runner, const dem::ModelVariant& base, const Refits& refits,
+                    const FeatureTable& measured, const std::vector<TestRequest>& tests,
+                    const FeatureSettings& features, const DiagnosisSettings& settings) {
+  std::vector<Recording> base_runs;
+  try {
+    base_runs = runner.run_all(base, tests, settings.held_out_seeds);
+  } catch (const SimulationFailed& e) {
+    HeldOut h{settings.held_out_seeds, 0, 0, {}, false, ""};
+    h.reason = std::string("on seeds the refit did not see, the unchanged model's simulations stopped: ") + e.what();
+    return h;
+  }
+  const std::vector<Residual> before = residuals(measured, feature_table(base_runs, features), settings.residuals);
+  std::vector<HeldOutCandidate> candidates;
+  for (const auto& [name, refit] : refits) {
+    double chi2 = std::numeric_limits<double>::infinity();
+    try {
+      chi2 = chi_square_with_weights_of(before, feature_table(runner.run_all(refit.second, tests, settings.held_out_seeds), features));
+    } catch (const SimulationFailed&) {
+      // counts as the worst, as in the refit
+    }
+    candidates.push_back({name, 1, chi2, 0});
+  }
+  return judge_held_out(settings.held_out_seeds, chi_square(before), before.size(), candidates, settings.rank);
+}
+
+// Candidate `mechanism` first, the others in their order.
+void put_first(Ranking& ranking, const std::string& mechanism) {
+  auto& cs = ranking.candidates;
+  const auto it = std::find_if(cs.begin(), cs.end(), [&](const Candidate& c) { return c.mechanism == mechanism; });
+  std::rotate(cs.begin(), it, it + 1);
+}
+
 }  // namespace
 
 double CurveErrors::total() const {
@@ -228,7 +263,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
     // The best-ranked candidate not yet refitted is refitted while fewer than refit_candidates
     // have been, and after that while it leads: the finding is always a refitted candidate. Then
     // the rest, while no refit has explained enough (refit_while_left).
-    std::map<std::string, std::pair<Refit, dem::ModelVariant>> refits;
+    Refits refits;
     const auto least_left = [&] {
       double left = 1;
       for (const auto& [name, r] : refits) left = std::min(left, r.first.chi2_after / r.first.chi2_before);
@@ -261,6 +296,18 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       refits[name] = std::move(*refit);
       take_refitted(d.ranking, k, refits[name].first.chi2_after, d.residuals, settings.rank);
     }
+    if (d.ranking.finding && !settings.held_out_seeds.empty()) {
+      // Held-out seeds cost a simulation of the base and of each refitted variant: a fraction of
+      // one refit's dozen evaluations.
+      d.held_out = held_out_of(runner, base, refits, measured, tests, features, settings);
+      if (d.held_out->confirmed) {
+        put_first(d.ranking, d.held_out->candidates.front().mechanism);
+        d.ranking.reason += "; " + d.held_out->reason;
+      } else {
+        d.ranking.finding = false;
+        d.ranking.reason = d.ranking.candidates.front().mechanism + " led on the refit's seeds, but " + d.held_out->reason;
+      }
+    }
     if (d.ranking.finding && refits.count(d.ranking.candidates.front().mechanism)) {
       const auto& [r, fitted] = refits.at(d.ranking.candidates.front().mechanism);
       d.refit = r;
@@ -270,6 +317,8 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       const std::vector<Recording> after = runner.run_all(fitted, tests, settings.seeds);
       d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, features), settings.residuals));
       d.errors_after = curve_errors(recordings, after);
+    } else {
+      for (const auto& [name, r] : refits) d.alternatives.push_back(r.first);
     }
   }
   d.words = in_words(d.residuals, d.ranking, 6, settings.rank.t_threshold);
@@ -303,6 +352,7 @@ nlohmann::json Diagnosis::to_json() const {
     j["residuals_after"] = residuals_json(residuals_after);
   }
   for (const Refit& r : alternatives) j["alternatives"].push_back(refit_json(r));
+  if (held_out) j["held_out"] = held_out->to_json();
   if (errors_after) j["errors_after"] = errors_after->to_json();
   j["fitted_variant"] = fitted.to_json();
   j["simulations"] = simulations;
@@ -351,7 +401,13 @@ std::string Diagnosis::markdown() const {
     md << ".\n";
   };
   if (refit) refit_line("Refit of", *refit);
-  for (const Refit& r : alternatives) refit_line("Also refitted, ranked lower:", r);
+  for (const Refit& r : alternatives) refit_line(refit ? "Also refitted, ranked lower:" : "Refitted, not a finding:", r);
+  if (held_out) {
+    md << "\nHeld out: " << held_out->reason << ".\n\n| candidate | held-out chi-square | criterion |\n|---|---|---|\n";
+    md << "| unchanged | " << held_out->null_chi2 << " | " << held_out->null_chi2 << " |\n";
+    for (const HeldOutCandidate& c : held_out->candidates)
+      md << "| " << c.mechanism << " | " << c.chi2 << " | " << c.criterion << " |\n";
+  }
   return md.str();
 }
 

@@ -15,6 +15,9 @@
 
 namespace ballast::analysis::diagnosis {
 
+// BIC: the chi-square left plus k ln N for k parameters and N features.
+double criterion(double chi2, std::size_t parameters, std::size_t features);
+
 struct Signature {
   std::string mechanism;
   std::size_t parameters = 1;

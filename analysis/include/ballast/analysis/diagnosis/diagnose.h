@@ -15,7 +15,9 @@
 //      (measured on the tiny box: contact creep at 4 times its typical strength turned the unloading
 //      slope negative, which its typical step did not show, and frame compliance ranked first on
 //      the signatures alone);
-//   4. the paper's Eq. 1 errors of the medians before and after.
+//   4. on request, the refitted candidates simulated again on seeds the refit did not see
+//      (held_out.h): the finding must hold there;
+//   5. the paper's Eq. 1 errors of the medians before and after.
 // A candidate whose sensitivity runs stop (SimulationFailed: a sphere left the box, say) is reported
 // as failed and left out of the ranking; in a refit, an evaluation that stops counts as the worst
 // (an infinite chi-square), and a candidate whose every refit evaluation stops is dropped. Only the
@@ -30,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ballast/analysis/diagnosis/attribution.h"
+#include "ballast/analysis/diagnosis/held_out.h"
 #include "ballast/analysis/diagnosis/line_minimum.h"
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
@@ -57,6 +60,8 @@ struct DiagnosisSettings {
   // finding by the criterion; that wants a check on seeds the refit did not see first.
   double refit_while_left = 0;
   std::size_t refit_max = 4;
+  // Specimen seeds the refit does not see (held_out.h); empty: the finding is the in-sample one.
+  std::vector<std::uint64_t> held_out_seeds;
 };
 
 // The paper's Eq. 1 between the medians of recordings and simulations.
@@ -91,7 +96,8 @@ struct Diagnosis {
   std::string words;
   CurveErrors errors_before;
   std::optional<Refit> refit;       // of the finding
-  std::vector<Refit> alternatives;  // the other candidates refitted
+  std::vector<Refit> alternatives;  // the other candidates refitted (all of them where no finding)
+  std::optional<HeldOut> held_out;  // where held_out_seeds were given and the ranking had a finding
   std::vector<Residual> residuals_after;
   std::optional<CurveErrors> errors_after;
   dem::ModelVariant fitted;  // the base, with the refitted mechanism switched on if any

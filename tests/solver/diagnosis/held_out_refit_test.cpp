@@ -1,0 +1,71 @@
+// A refit's finding must hold on specimens it did not see (DiagnosisSettings::held_out_seeds). On
+// the tiny box, compression only, with frame compliance the one candidate (its deflection is added
+// to the base run after the run, so refitting it costs no simulation).
+//   - Planted: the "recordings" are the diagnosis's own specimens seen through a frame of 1e-6 m/N;
+//     on held-out specimens the refitted frame still explains the softening.
+//   - Not planted: the recordings are the held-out specimens' own runs, so whatever the refit's
+//     seeds make of their differences from them, the unchanged model has a chi-square of exactly 0
+//     on the held-out seeds, and nothing can beat it there. Those differences are inside the
+//     scatter (largest |t| 1.6, measured), so the thresholds are lowered until the refit's seeds
+//     call them a finding.
+#include <gtest/gtest.h>
+
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "ballast/analysis/diagnosis/diagnose.h"
+#include "tiny_study.h"
+
+namespace ballast::analysis::diagnosis {
+namespace {
+
+class DiagnosisHeldOutSeeds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    study_ = tiny_study();
+    base_ = model_variant(study_, "calcite_cdm");
+    runner_.emplace(study_, "calcite_cdm", "");
+    settings_.seeds = {1, 2};
+    settings_.held_out_seeds = {3, 4};
+    settings_.mechanisms = {"frame_compliance"};
+    settings_.steps = {{"frame_compliance", {{"compliance", 1e-7}}}};
+  }
+  std::vector<Recording> recordings_on(std::vector<std::uint64_t> seeds, double compliance) {
+    dem::ModelVariant v = base_;
+    v.frame_compliance = compliance;
+    return runner_->run_all(v, {{TestKind::compression, 0, 0}}, seeds);
+  }
+  Study study_;
+  dem::ModelVariant base_;
+  std::optional<VariantRunner> runner_;
+  DiagnosisSettings settings_;
+};
+
+TEST_F(DiagnosisHeldOutSeeds, APlantedComplianceIsConfirmedOnSpecimensTheRefitDidNotSee) {
+  const Diagnosis d = diagnose(*runner_, base_, recordings_on({1, 2}, 1e-6), settings_);
+  ASSERT_TRUE(d.held_out.has_value()) << d.ranking.reason;
+  EXPECT_TRUE(d.held_out->confirmed) << d.held_out->reason;
+  EXPECT_TRUE(d.ranking.finding) << d.ranking.reason;
+  ASSERT_TRUE(d.refit.has_value());
+  EXPECT_NEAR(d.refit->values.front(), 1e-6, 0.25e-6);  // the 25 %
+  // The held-out seeds' own specimens differ from the recordings' by more than the frame: the
+  // refitted chi-square is not 0 there, but most of it is gone.
+  ASSERT_EQ(d.held_out->candidates.size(), 1u);
+  EXPECT_LT(d.held_out->candidates.front().chi2, 0.5 * d.held_out->null_chi2);
+  EXPECT_NE(d.markdown().find("Held out: on seeds the refit did not see (3 4)"), std::string::npos) << d.markdown();
+}
+
+TEST_F(DiagnosisHeldOutSeeds, WhatTheRefitMadeOfOtherSpecimensIsNotAFinding) {
+  settings_.rank = {1.0, 0.5};
+  const Diagnosis d = diagnose(*runner_, base_, recordings_on({3, 4}, 0), settings_);
+  // The premise: on seeds 1 and 2 the specimens differ from 3 and 4 enough for a finding there.
+  ASSERT_TRUE(d.held_out.has_value()) << "no in-sample finding to refute: " << d.ranking.reason;
+  EXPECT_EQ(d.held_out->null_chi2, 0.0);
+  EXPECT_FALSE(d.held_out->confirmed);
+  EXPECT_FALSE(d.ranking.finding) << d.ranking.reason;
+  EXPECT_FALSE(d.refit.has_value());
+  EXPECT_EQ(d.fitted, base_);
+  ASSERT_EQ(d.alternatives.size(), 1u);  // what was refitted is still reported
+  EXPECT_EQ(d.alternatives.front().mechanism, "frame_compliance");
+}
+
+}  // namespace
+}  // namespace ballast::analysis::diagnosis

@@ -6,8 +6,9 @@ endif()
 ballast_add_test(diagnosis_units_test SOURCES features_test.cpp residuals_test.cpp attribution_test.cpp
   line_minimum_test.cpp held_out_test.cpp LIBS ballast_diagnosis)
 ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_test.cpp abrasion_test.cpp LIBS ballast_solver)
-# The reduced blind benchmark runs dozens of DEM tests: minutes on an idle 2-core machine, more under load.
-ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ballast_diagnosis_sim LABELS long TIMEOUT 3600)
+# The reduced blind benchmark, in the default suite as issue 11 asks: 26 DEM tests on the tiny box, about
+# two minutes on an idle 2-core machine, more under load.
+ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ballast_diagnosis_sim TIMEOUT 3600)
 # A parallel batch of forward runs against one run at a time, runs that stop and further refits, on
 # the tiny box: about a minute.
 ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp further_refits_test.cpp

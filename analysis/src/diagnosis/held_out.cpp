@@ -25,8 +25,8 @@ HeldOut judge_held_out(std::vector<std::uint64_t> seeds, double null_chi2, std::
     const double gain = null_chi2 - best.criterion;
     h.confirmed = gain >= settings.evidence;
     why << best.mechanism << (h.confirmed ? " beats" : " does not beat") << " the unchanged model by "
-        << settings.evidence << " on the criterion (" << gain << "; chi-square " << null_chi2 << " -> " << best.chi2
-        << ")";
+        << settings.evidence << " on the criterion (it gains " << gain << "; chi-square " << null_chi2 << " -> "
+        << best.chi2 << ")";
   }
   h.reason = why.str();
   return h;

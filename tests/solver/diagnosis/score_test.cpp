@@ -1,6 +1,7 @@
 // The blind benchmark's scorer on a hand-made diagnosis: which Eq. 1 reduction decides the pass.
 #include <gtest/gtest.h>
 
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
 #include "ballast/analysis/diagnosis/concealed.h"
 
 namespace ballast::analysis::diagnosis {
@@ -54,6 +55,22 @@ TEST(DiagnosisScore, NothingAboveTheFloorIsNoPass) {
   const Score s = score(found_compliance(), kTruth, errors(0.09, 0.22));
   EXPECT_FALSE(s.reducible_reduction.has_value());
   EXPECT_FALSE(s.pass);
+}
+
+TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherTheFindingHeldOnHeldOutSeeds) {
+  BenchmarkCaseResult held{{"held", "frame_compliance", kTruth.at("parameters"), ""}, found_compliance(), {}, 1};
+  held.diagnosis.held_out = judge_held_out({5}, 100, 10, {{"frame_compliance", 1, 1, 0}});
+  BenchmarkCaseResult refuted = held;
+  refuted.planted.name = "refuted";
+  refuted.diagnosis.held_out = judge_held_out({5}, 1, 10, {{"frame_compliance", 1, 1, 0}});
+  refuted.diagnosis.ranking.finding = false;
+  BenchmarkCaseResult none = held;
+  none.planted.name = "none";
+  none.diagnosis.held_out.reset();
+  const std::string md = BenchmarkResult{{held, refuted, none}}.markdown();
+  EXPECT_NE(md.find("| held | frame_compliance | frame_compliance | yes | confirmed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| refuted | frame_compliance | frame_compliance | no | refuted |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| none | frame_compliance | frame_compliance | yes | - |"), std::string::npos) << md;
 }
 
 }  // namespace

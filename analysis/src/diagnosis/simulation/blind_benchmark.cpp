@@ -31,13 +31,16 @@ std::string BenchmarkResult::markdown() const {
   md << "## Blind benchmark of the discrepancy diagnosis\n\n"
      << "Eq. 1 reduction: of the total (all curves); above the floor: of the part above the Eq. 1 error the true "
         "model leaves against the same recordings (their noise and jitter), which decides the pass.\n\n"
-     << "| case | planted | diagnosis ranks first | finding | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "Held out: whether the refit's finding held on specimens the refit did not see (- where none were "
+        "held out or the refit's seeds gave no finding).\n\n"
+     << "| case | planted | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
     md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism)
        << (c.planted.model.empty() ? "" : " on " + c.planted.model) << " | "
        << (c.diagnosis.ranking.candidates.empty() ? "-" : c.diagnosis.ranking.candidates.front().mechanism) << " | "
-       << (c.diagnosis.ranking.finding ? "yes" : "no") << " | ";
+       << (c.diagnosis.ranking.finding ? "yes" : "no") << " | "
+       << (!c.diagnosis.held_out ? "-" : c.diagnosis.held_out->confirmed ? "confirmed" : "refuted") << " | ";
     if (c.score.parameter_error) md << 100 * *c.score.parameter_error << " %";
     else md << "-";
     md << " | ";

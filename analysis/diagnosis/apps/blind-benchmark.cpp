@@ -8,6 +8,7 @@
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
 #include "ballast/atomic_file.h"
 #include "refit_options.h"
+#include "study_options.h"
 
 using namespace ballast;
 using namespace ballast::analysis::diagnosis;
@@ -15,12 +16,12 @@ using namespace ballast::analysis::diagnosis;
 int main(int argc, char** argv) {
   CLI::App app{"Blind benchmark of the discrepancy diagnosis: plant each mechanism (and nothing) in concealed "
                "recordings, diagnose them blind, score against the hidden truth."};
-  std::string config = "config/paper.json", profile = "quick", patch_file, model = "calcite_cdm", work = "results/blind";
+  std::string model = "calcite_cdm", work = "results/blind";
+  StudyOptions study_options;
+  study_options.profile = "quick";
   std::string cases_file, tests = "compression", report;
   std::vector<std::uint64_t> seeds = {1, 2, 3}, plant_seeds = {101, 102, 103};
-  app.add_option("--config", config, "study configuration")->capture_default_str();
-  app.add_option("--profile", profile, "profile of the study")->capture_default_str();
-  app.add_option("--patch", patch_file, "JSON merge patch over the profile (e.g. analysis/diagnosis/tiny-profile.json)");
+  study_options.add_to(app);
   app.add_option("--model", model, "the study's model the diagnosis starts from, where a case names none")->capture_default_str();
   app.add_option("--cases", cases_file,
                  "JSON {\"cases\": [{\"name\", \"mechanism\", \"parameters\", \"model\" (default: --model)}], "
@@ -35,13 +36,7 @@ int main(int argc, char** argv) {
   add_refit_options(app, diagnosis);
   CLI11_PARSE(app, argc, argv);
   try {
-    nlohmann::json patch = nlohmann::json::object();
-    if (!patch_file.empty()) {
-      std::ifstream in(patch_file);
-      if (!in) throw ConfigError(patch_file + ": cannot open");
-      patch = nlohmann::json::parse(in);
-    }
-    const Study study = load_study_patched(config, profile, patch);
+    const Study study = study_options.load();
     std::ifstream cin_(cases_file);
     if (!cin_) throw ConfigError(cases_file + ": cannot open");
     const nlohmann::json spec = nlohmann::json::parse(cin_);

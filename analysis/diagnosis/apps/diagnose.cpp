@@ -10,6 +10,7 @@
 #include "ballast/analysis/recording_scale.h"
 #include "ballast/atomic_file.h"
 #include "refit_options.h"
+#include "study_options.h"
 
 using namespace ballast;
 using namespace ballast::analysis::diagnosis;
@@ -17,14 +18,13 @@ using namespace ballast::analysis::diagnosis;
 int main(int argc, char** argv) {
   CLI::App app{"Discrepancy diagnosis: locate the mismatch between a model and recordings by test phase, in "
                "units of the recordings' repeat scatter; rank the catalogue's mechanisms; refit the best."};
-  std::string config = "config/paper.json", profile, patch_file, model, recordings, out, report, steps_file;
+  std::string model, recordings, out, report, steps_file;
+  StudyOptions study_options;
   std::string cache = "results/diagnosis-cache", recordings_scale = "profile", ballast, tests = "all";
   std::vector<std::uint64_t> seeds = {1, 2, 3};
   std::vector<std::string> mechanisms;
   bool no_refit = false;
-  app.add_option("--config", config, "study configuration")->capture_default_str();
-  app.add_option("--profile", profile, "profile of the study");
-  app.add_option("--patch", patch_file, "JSON merge patch over the profile");
+  study_options.add_to(app);
   app.add_option("--model", model, "the study's model to diagnose (e.g. calcite_hm)")->required();
   app.add_option("--recordings", recordings, "folder of .h5 recordings (parse-recordings output)")->required();
   app.add_option("--ballast", ballast, "read only this ballast's recordings (default: the folder must hold one)");
@@ -47,13 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--report", report, "Markdown section (for make-report --section)");
   CLI11_PARSE(app, argc, argv);
   try {
-    nlohmann::json patch = nlohmann::json::object();
-    if (!patch_file.empty()) {
-      std::ifstream in(patch_file);
-      if (!in) throw ConfigError(patch_file + ": cannot open");
-      patch = nlohmann::json::parse(in);
-    }
-    const Study study = load_study_patched(config, profile, patch);
+    const Study study = study_options.load();
     s.seeds = seeds;
     s.mechanisms = mechanisms;
     s.refit_enabled = !no_refit;
@@ -82,7 +76,7 @@ int main(int argc, char** argv) {
                     "data/README.md), not from the measured ones.\n\n";
     if (!(onto == ComparisonScale{}))
       provenance << "Recordings carried onto the '" << study.profile << "' profile's box"
-                 << (patch_file.empty() ? "" : " as " + patch_file + " patches it") << ": forces x " << onto.force
+                 << study_options.patched_as() << ": forces x " << onto.force
                  << ", vertical path x " << onto.vertical << ", shear path x " << onto.horizontal << ".\n\n";
     VariantRunner runner(study, model, cache);
     const Diagnosis d = diagnose(runner, model_variant(study, model), measured, s);

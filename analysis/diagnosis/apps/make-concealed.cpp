@@ -7,19 +7,19 @@
 #include <CLI/CLI.hpp>
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "study_options.h"
 
 using namespace ballast;
 using namespace ballast::analysis::diagnosis;
 
 int main(int argc, char** argv) {
   CLI::App app{"Make concealed recordings with a hidden mechanism (issue 11, item 6)."};
-  std::string config = "config/paper.json", profile, patch_file, model = "calcite_cdm", mechanism, params = "{}";
+  std::string model = "calcite_cdm", mechanism, params = "{}";
+  StudyOptions study_options;
   std::string out, truth, cache, tests = "compression";
   std::vector<std::uint64_t> seeds = {101, 102, 103};
   ConcealmentNoise noise;
-  app.add_option("--config", config, "study configuration")->capture_default_str();
-  app.add_option("--profile", profile, "profile of the study");
-  app.add_option("--patch", patch_file, "JSON merge patch over the profile");
+  study_options.add_to(app);
   app.add_option("--model", model, "the study's model to plant in")->capture_default_str();
   app.add_option("--mechanism", mechanism, "mechanism to plant (none: the null case)");
   app.add_option("--parameters", params, "its parameters as JSON, e.g. '{\"creep_time\": \"0.5 s\"}'")->capture_default_str();
@@ -35,13 +35,7 @@ int main(int argc, char** argv) {
   app.add_option("--truth", truth, "file for the hidden truth (keep it away from the diagnosis)")->required();
   CLI11_PARSE(app, argc, argv);
   try {
-    nlohmann::json patch = nlohmann::json::object();
-    if (!patch_file.empty()) {
-      std::ifstream in(patch_file);
-      if (!in) throw ConfigError(patch_file + ": cannot open");
-      patch = nlohmann::json::parse(in);
-    }
-    const Study study = load_study_patched(config, profile, patch);
+    const Study study = study_options.load();
     noise.seeds = seeds;
     std::vector<TestRequest> requests = {{TestKind::compression, 0, 0}};
     if (tests == "all")

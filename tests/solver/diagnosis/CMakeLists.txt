@@ -14,4 +14,6 @@ ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ball
 ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp further_refits_test.cpp
   held_out_refit_test.cpp LIBS ballast_diagnosis_sim)
 # The blind benchmark's scorer on hand-made diagnoses, and its checks of the cases before any simulation.
-ballast_add_test(diagnosis_score_test SOURCES score_test.cpp blind_cases_test.cpp LIBS ballast_diagnosis_sim)
+# And the programs' study options.
+ballast_add_test(diagnosis_score_test SOURCES score_test.cpp blind_cases_test.cpp study_options_test.cpp
+  LIBS ballast_diagnosis_sim CLI11::CLI11)

@@ -59,28 +59,21 @@ const Candidate& candidate(const Diagnosis& d, const std::string& mechanism) {
   return *it;
 }
 
-class DiagnosisFurtherRefits : public ::testing::Test {
+class DiagnosisFurtherRefits : public TinyDiagnosis {
  protected:
   void SetUp() override {
-    study_ = tiny_study();
-    base_ = model_variant(study_, "calcite_cdm");
-    runner_.emplace(study_, "calcite_cdm", "");
     dem::ModelVariant planted = base_;
     planted.frame_compliance = kPlanted;
-    recordings_ = runner_->run_all(planted, {{TestKind::compression, 0, 1}, {TestKind::compression, 0, 2}});
+    recordings_ = runner_.run_all(planted, {{TestKind::compression, 0, 1}, {TestKind::compression, 0, 2}});
     settings_.seeds = {1, 2};
     settings_.mechanisms = {"saturating", "wrong_way_at_its_step"};
   }
-  Study study_;
-  dem::ModelVariant base_;
-  std::optional<VariantRunner> runner_;
   std::vector<Recording> recordings_;
-  DiagnosisSettings settings_;
 };
 
 TEST_F(DiagnosisFurtherRefits, AMechanismItsStepMisrepresentsIsRefittedWhenNoRefitExplainsHalf) {
   settings_.refit_while_left = 0.5;
-  const Diagnosis d = diagnose(*runner_, base_, recordings_, settings_);
+  const Diagnosis d = diagnose(runner_, base_, recordings_, settings_);
   EXPECT_EQ(d.ranking.candidates.size(), 2u);
   ASSERT_TRUE(d.refit.has_value()) << d.ranking.reason;
   EXPECT_EQ(d.refit->mechanism, "wrong_way_at_its_step") << d.markdown();
@@ -96,7 +89,7 @@ TEST_F(DiagnosisFurtherRefits, AMechanismItsStepMisrepresentsIsRefittedWhenNoRef
 
 TEST_F(DiagnosisFurtherRefits, OffByDefaultOnlyTheRankingsCandidatesAreRefitted) {
   ASSERT_EQ(settings_.refit_while_left, 0.0);
-  const Diagnosis d = diagnose(*runner_, base_, recordings_, settings_);
+  const Diagnosis d = diagnose(runner_, base_, recordings_, settings_);
   EXPECT_FALSE(candidate(d, "wrong_way_at_its_step").refitted);
   EXPECT_EQ(candidate(d, "wrong_way_at_its_step").amplitude, 0.0);
   EXPECT_TRUE(candidate(d, "saturating").refitted);

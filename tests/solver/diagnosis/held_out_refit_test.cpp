@@ -17,12 +17,9 @@
 namespace ballast::analysis::diagnosis {
 namespace {
 
-class DiagnosisHeldOutSeeds : public ::testing::Test {
+class DiagnosisHeldOutSeeds : public TinyDiagnosis {
  protected:
   void SetUp() override {
-    study_ = tiny_study();
-    base_ = model_variant(study_, "calcite_cdm");
-    runner_.emplace(study_, "calcite_cdm", "");
     settings_.seeds = {1, 2};
     settings_.held_out_seeds = {3, 4};
     settings_.mechanisms = {"frame_compliance"};
@@ -31,16 +28,12 @@ class DiagnosisHeldOutSeeds : public ::testing::Test {
   std::vector<Recording> recordings_on(std::vector<std::uint64_t> seeds, double compliance) {
     dem::ModelVariant v = base_;
     v.frame_compliance = compliance;
-    return runner_->run_all(v, {{TestKind::compression, 0, 0}}, seeds);
+    return runner_.run_all(v, {{TestKind::compression, 0, 0}}, seeds);
   }
-  Study study_;
-  dem::ModelVariant base_;
-  std::optional<VariantRunner> runner_;
-  DiagnosisSettings settings_;
 };
 
 TEST_F(DiagnosisHeldOutSeeds, APlantedComplianceIsConfirmedOnSpecimensTheRefitDidNotSee) {
-  const Diagnosis d = diagnose(*runner_, base_, recordings_on({1, 2}, 1e-6), settings_);
+  const Diagnosis d = diagnose(runner_, base_, recordings_on({1, 2}, 1e-6), settings_);
   ASSERT_TRUE(d.held_out.has_value()) << d.ranking.reason;
   EXPECT_TRUE(d.held_out->confirmed) << d.held_out->reason;
   EXPECT_TRUE(d.ranking.finding) << d.ranking.reason;
@@ -55,7 +48,7 @@ TEST_F(DiagnosisHeldOutSeeds, APlantedComplianceIsConfirmedOnSpecimensTheRefitDi
 
 TEST_F(DiagnosisHeldOutSeeds, WhatTheRefitMadeOfOtherSpecimensIsNotAFinding) {
   settings_.rank = {1.0, 0.5};
-  const Diagnosis d = diagnose(*runner_, base_, recordings_on({3, 4}, 0), settings_);
+  const Diagnosis d = diagnose(runner_, base_, recordings_on({3, 4}, 0), settings_);
   // The premise: on seeds 1 and 2 the specimens differ from 3 and 4 enough for a finding there.
   ASSERT_TRUE(d.held_out.has_value()) << "no in-sample finding to refute: " << d.ranking.reason;
   EXPECT_EQ(d.held_out->null_chi2, 0.0);

@@ -5,8 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "ballast/analysis/diagnosis/diagnose.h"
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
 namespace ballast::analysis::diagnosis {
@@ -22,5 +25,14 @@ inline Study tiny_study() {
   return load_study_patched(std::string(BALLAST_SOURCE_DIR) + "/config/paper.json", "quick",
                             read_source_json("analysis/diagnosis/tiny-profile.json"));
 }
+
+// A diagnosis of the tiny study's CDM model, with a runner that caches nothing.
+class TinyDiagnosis : public ::testing::Test {
+ protected:
+  Study study_ = tiny_study();
+  dem::ModelVariant base_ = model_variant(study_, "calcite_cdm");
+  VariantRunner runner_{study_, "calcite_cdm", ""};
+  DiagnosisSettings settings_;
+};
 
 }  // namespace ballast::analysis::diagnosis

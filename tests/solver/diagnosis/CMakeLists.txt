@@ -4,7 +4,7 @@ if(NOT TARGET ballast_diagnosis)
   add_subdirectory(${PROJECT_SOURCE_DIR}/analysis/diagnosis ${PROJECT_BINARY_DIR}/analysis/diagnosis)
 endif()
 ballast_add_test(diagnosis_units_test SOURCES features_test.cpp residuals_test.cpp attribution_test.cpp
-  line_minimum_test.cpp held_out_test.cpp LIBS ballast_diagnosis)
+  line_minimum_test.cpp held_out_test.cpp summary_check_test.cpp LIBS ballast_diagnosis)
 ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_test.cpp abrasion_test.cpp LIBS ballast_solver)
 # The reduced blind benchmark, in the default suite as issue 11 asks: 26 DEM tests on the tiny box, about
 # two minutes on an idle 2-core machine, more under load.

@@ -24,6 +24,7 @@ TEST(DiagnosisBlind, ReducedBenchmark) {
   const nlohmann::json spec = read_source_json("analysis/diagnosis/blind-cases-tiny.json");
   BenchmarkSettings s;
   s.work = std::filesystem::temp_directory_path() / ("diagnosis-blind-" + std::to_string(getpid()));
+  s.cache = s.work / "cache";  // the planted cases' unplanted twins are the null case's runs
   s.base = model_variant(study, "calcite_cdm");
   for (const auto& c : spec.at("cases"))
     s.cases.push_back({c.at("name"), c.value("mechanism", ""), c.value("parameters", nlohmann::json::object()), ""});
@@ -35,7 +36,14 @@ TEST(DiagnosisBlind, ReducedBenchmark) {
   const BenchmarkResult r = blind_benchmark(study, s);
   std::printf("%s", r.markdown().c_str());
   ASSERT_EQ(r.cases.size(), 3u);
-  for (const auto& c : r.cases) EXPECT_TRUE(c.score.pass) << c.planted.name << ": " << c.score.summary;
+  for (const auto& c : r.cases) {
+    EXPECT_TRUE(c.score.pass) << c.planted.name << ": " << c.score.summary;
+    // Compression only: B is the one summary metric, compared for the planted cases alone.
+    EXPECT_EQ(c.summary.has_value(), !c.planted.mechanism.empty()) << c.planted.name;
+    if (c.summary) {
+      EXPECT_EQ(c.summary->metrics.size(), 1u) << c.planted.name;
+    }
+  }
   std::filesystem::remove_all(s.work);
 }
 

@@ -57,8 +57,16 @@ TEST(DiagnosisScore, NothingAboveTheFloorIsNoPass) {
   EXPECT_FALSE(s.pass);
 }
 
+// A frame-compliance case whose diagnosis found it, for the benchmark's table.
+BenchmarkCaseResult found_case(const std::string& name) {
+  BenchmarkCaseResult c;
+  c.planted = {name, "frame_compliance", kTruth.at("parameters"), ""};
+  c.diagnosis = found_compliance();
+  return c;
+}
+
 TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherTheFindingHeldOnHeldOutSeeds) {
-  BenchmarkCaseResult held{{"held", "frame_compliance", kTruth.at("parameters"), ""}, found_compliance(), {}, 1};
+  BenchmarkCaseResult held = found_case("held");
   held.diagnosis.held_out = judge_held_out({5}, 100, 10, {{"frame_compliance", 1, 1, 0}});
   BenchmarkCaseResult refuted = held;
   refuted.planted.name = "refuted";
@@ -68,9 +76,22 @@ TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherTheFindingHeldOnHeldOutSeeds) {
   none.planted.name = "none";
   none.diagnosis.held_out.reset();
   const std::string md = BenchmarkResult{{held, refuted, none}}.markdown();
-  EXPECT_NE(md.find("| held | frame_compliance | frame_compliance | yes | confirmed |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| refuted | frame_compliance | frame_compliance | no | refuted |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| none | frame_compliance | frame_compliance | yes | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| held | frame_compliance | - | frame_compliance | yes | confirmed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| refuted | frame_compliance | - | frame_compliance | no | refuted |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| none | frame_compliance | - | frame_compliance | yes | - |"), std::string::npos) << md;
+}
+
+TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherThePlantWasHiddenFromTheSummaryChecks) {
+  BenchmarkCaseResult hidden = found_case("hidden");
+  hidden.summary = SummaryCheck{{{"B", 2.5e5, 1e5, 4e5, "kN/mm", 1e-6}}};
+  BenchmarkCaseResult visible = hidden;
+  visible.planted.name = "visible";
+  visible.summary = SummaryCheck{{{"B", 5e5, 1e5, 4e5, "kN/mm", 1e-6}}};
+  const std::string md = BenchmarkResult{{hidden, visible}}.markdown();
+  EXPECT_NE(md.find("| hidden | frame_compliance | yes |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| visible | frame_compliance | **no** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("The plant is visible to the summary checks: B 0.5 kN/mm outside 0.1-0.4."), std::string::npos) << md;
+  EXPECT_TRUE(BenchmarkResult{{hidden}}.to_json().at("cases").at(0).at("summary_check").at("hidden").get<bool>());
 }
 
 }  // namespace

@@ -33,11 +33,14 @@ std::string BenchmarkResult::markdown() const {
         "model leaves against the same recordings (their noise and jitter), which decides the pass.\n\n"
      << "Held out: whether the refit's finding held on specimens the refit did not see (- where none were "
         "held out or the refit's seeds gave no finding).\n\n"
-     << "| case | planted | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+     << "Hidden: whether the planted recordings' B, psi and phi lie inside the range of the same programme's "
+        "repeats without the mechanism (the paper's summary checks, item 6 of issue 11).\n\n"
+     << "| case | planted | hidden | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
     md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism)
        << (c.planted.model.empty() ? "" : " on " + c.planted.model) << " | "
+       << (!c.summary ? "-" : c.summary->hidden() ? "yes" : "**no**") << " | "
        << (c.diagnosis.ranking.candidates.empty() ? "-" : c.diagnosis.ranking.candidates.front().mechanism) << " | "
        << (c.diagnosis.ranking.finding ? "yes" : "no") << " | "
        << (!c.diagnosis.held_out ? "-" : c.diagnosis.held_out->confirmed ? "confirmed" : "refuted") << " | ";
@@ -52,7 +55,11 @@ std::string BenchmarkResult::markdown() const {
     md << " | " << (c.score.pass ? "yes" : "**no**") << " | " << c.wall_seconds << " |\n";
   }
   md << "\n";
-  for (const auto& c : cases) md << "### " << c.planted.name << "\n\n" << c.score.summary << ".\n\n" << c.diagnosis.words << "\n";
+  for (const auto& c : cases) {
+    md << "### " << c.planted.name << "\n\n" << c.score.summary << ".";
+    if (c.summary) md << " The plant is " << c.summary->words() << ".";
+    md << "\n\n" << c.diagnosis.words << "\n";
+  }
   return md.str();
 }
 
@@ -64,6 +71,8 @@ nlohmann::json BenchmarkResult::to_json() const {
                           {"model", c.planted.model},
                           {"parameters", c.planted.parameters},
                           {"score", c.score.to_json()},
+                          {"summary_check", c.summary ? c.summary->to_json() : nlohmann::json(nullptr)},
+                          {"floor", c.floor ? c.floor->to_json() : nlohmann::json(nullptr)},
                           {"diagnosis", c.diagnosis.to_json()},
                           {"wall_seconds", c.wall_seconds}});
   return j;
@@ -94,9 +103,17 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     const std::filesystem::path dir = settings.work / c.name;
     const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;
     const dem::ModelVariant base = base_of(c);
+    std::optional<SummaryCheck> summary;
     {
       VariantRunner generator(study, specimen_model, settings.cache);
       make_concealed(generator, base, c, settings.noise, settings.tests, dir / "recordings", dir / "truth.json");
+      if (!c.mechanism.empty()) {
+        const ConcealedCase unplanted{c.name + " without its mechanism", "", nlohmann::json::object(), c.model};
+        make_concealed(generator, base, unplanted, settings.noise, settings.tests, dir / "unplanted" / "recordings",
+                       dir / "unplanted" / "truth.json");
+        summary = summary_check(read_recordings(dir / "recordings"), read_recordings(dir / "unplanted" / "recordings"),
+                                feature_settings(study));
+      }
     }
     VariantRunner runner(study, specimen_model, settings.cache);
     const std::vector<Recording> recordings = read_recordings(dir / "recordings");
@@ -113,7 +130,7 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
       dem::apply_mechanisms(true_model, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
       floor = curve_errors(recordings, runner.run_all(true_model, settings.tests, settings.diagnosis.seeds));
     }
-    BenchmarkCaseResult r{c, d, score(d, truth, floor), 0};
+    BenchmarkCaseResult r{c, d, score(d, truth, floor), summary, floor, 0};
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     out.cases.push_back(std::move(r));
   }

@@ -40,7 +40,9 @@ TEST_F(DiagnosisHeldOutSeeds, APlantedComplianceIsConfirmedOnSpecimensTheRefitDi
   ASSERT_TRUE(d.refit.has_value());
   EXPECT_NEAR(d.refit->values.front(), 1e-6, 0.25e-6);  // the 25 %
   // The held-out seeds' own specimens differ from the recordings' by more than the frame: the
-  // refitted chi-square is not 0 there, but most of it is gone.
+  // refitted chi-square is not 0 there, but most of it is gone (measured 2026-12-18: 3.10 against
+  // the unchanged model's 18.1, 0.17 of it; the bound asks for "most", not for the measured share, which
+  // a compiler's different rounding can move through the specimens' chaos).
   ASSERT_EQ(d.held_out->candidates.size(), 1u);
   EXPECT_LT(d.held_out->candidates.front().chi2, 0.5 * d.held_out->null_chi2);
   EXPECT_NE(d.markdown().find("Held out: on seeds the refit did not see (3 4)"), std::string::npos) << d.markdown();

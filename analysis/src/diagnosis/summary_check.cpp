@@ -41,11 +41,11 @@ Repeats summary_metrics(const std::vector<Recording>& recordings, const FeatureS
 }  // namespace
 
 bool SummaryCheck::hidden() const {
-  return std::all_of(metrics.begin(), metrics.end(), [](const SummaryMetric& m) { return m.inside(); });
+  return !metrics.empty() && std::all_of(metrics.begin(), metrics.end(), [](const SummaryMetric& m) { return m.inside(); });
 }
 
 std::string SummaryCheck::words() const {
-  if (metrics.empty()) return "no B, psi or phi to compare";
+  if (metrics.empty()) return "not compared: neither side has B, psi or phi of the other's tests";
   std::ostringstream w;
   w << std::setprecision(3);
   if (hidden()) {

@@ -102,6 +102,11 @@ TEST(DiagnosisSummaryCheck, OnlyMetricsBothSidesHaveAreCompared) {
   const SummaryCheck c = summary_check(set({5e5}, {}, {}), set({1e5, 4e5}, {30, 34}, {8, 12}), settings());
   ASSERT_EQ(c.metrics.size(), 1u);
   EXPECT_FALSE(c.hidden());
+  // Nothing in common: not hidden, since nothing was checked.
+  const SummaryCheck none = summary_check(set({5e5}, {}, {}), set({}, {30, 34}, {8, 12}), settings());
+  EXPECT_TRUE(none.metrics.empty());
+  EXPECT_FALSE(none.hidden());
+  EXPECT_EQ(none.words().rfind("not compared", 0), 0u) << none.words();
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ std::string BenchmarkResult::markdown() const {
   for (const auto& c : cases) {
     md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism)
        << (c.planted.model.empty() ? "" : " on " + c.planted.model) << " | "
-       << (!c.summary ? "-" : c.summary->hidden() ? "yes" : "**no**") << " | "
+       << (!c.summary || c.summary->metrics.empty() ? "-" : c.summary->hidden() ? "yes" : "**no**") << " | "
        << (c.diagnosis.ranking.candidates.empty() ? "-" : c.diagnosis.ranking.candidates.front().mechanism) << " | "
        << (c.diagnosis.ranking.finding ? "yes" : "no") << " | "
        << (!c.diagnosis.held_out ? "-" : c.diagnosis.held_out->confirmed ? "confirmed" : "refuted") << " | ";

@@ -26,7 +26,7 @@ struct SummaryMetric {
 
 struct SummaryCheck {
   std::vector<SummaryMetric> metrics;
-  bool hidden() const;
+  bool hidden() const;  // every metric inside, and at least one compared
   std::string words() const;  // "hidden from B, psi and phi" or which metrics show it, with numbers
   nlohmann::json to_json() const;
 };

@@ -2,6 +2,7 @@
 // the one a curve was built with: B the slope of its loading branches, phi = atan(Q / N) of a
 // constant shear force Q, psi the slope of a straight dilation.
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -55,12 +56,11 @@ Recording shear(double phi, double psi) {
   return r;
 }
 
+// B over 300-700 N of the branches; psi and phi over 15-25 mm of the 30 mm path (the defaults).
 FeatureSettings settings() {
   FeatureSettings s;
-  s.compression.force_lo = 300;
-  s.compression.force_hi = 700;
-  s.compression.settlement_force = 500;
-  return s;  // psi and phi over 15-25 mm of the 30 mm path
+  std::tie(s.compression.force_lo, s.compression.force_hi, s.compression.settlement_force) = std::tuple(300.0, 700.0, 500.0);
+  return s;
 }
 
 std::vector<Recording> set(std::vector<double> b, std::vector<double> phi, std::vector<double> psi) {

@@ -14,6 +14,11 @@ inline void add_refit_options(CLI::App& app, ballast::analysis::diagnosis::Diagn
   app.add_option("--refit-max", s.refit_max, "most candidates refitted when refitting further ones")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_flag("--refit-partners", s.refit_partners,
+               "refit the finding's main parameter again together with what it trades off against (contact "
+               "yielding: beta and the Young's modulus; stress-dependent friction: c2 and the friction; rolling "
+               "resistance: the friction; frame compliance: the Young's modulus), kept where the chi-square falls by "
+               "more than ln N per partner and, with held-out seeds, by more than the scatter there");
   app.add_option("--held-out-seeds", s.held_out_seeds,
                  "specimen seeds the refit does not see: the base and every refitted variant are simulated on them "
                  "too, and the finding is the candidate that beats the unchanged model there (none: the refit's "

@@ -31,6 +31,9 @@ class ContactYielding final : public Mechanism {
     v.ballast.sigma_max = values[0];
     v.ballast.beta = values[1];
   }
+  // The Young's modulus a model was fitted with elsewhere is too high once contacts yield (the
+  // paper's two sets: 150 GPa without yielding, 60 GPa with it); beta sets how much a yield costs.
+  std::vector<std::string> partners() const override { return {"beta", "young"}; }
 };
 
 }  // namespace

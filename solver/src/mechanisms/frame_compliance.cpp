@@ -24,6 +24,8 @@ class FrameCompliance final : public Mechanism {
     check_range(name(), parameters(v)[0], values[0]);
     v.frame_compliance = values[0];
   }
+  // A modulus fitted to the reported slopes without the frame's spring is too soft by it.
+  std::vector<std::string> partners() const override { return {"young"}; }
 };
 
 }  // namespace

@@ -57,6 +57,18 @@ nlohmann::json ModelVariant::to_json() const {
           {"plate_tilt_compliance", plate_tilt_compliance}};
 }
 
+const ModelParameter& find_model_parameter(const std::string& name) {
+  // Ranges: what rock and its surfaces span (Young's modulus of ballast rock 20-100 GPa, left wide
+  // for small boxes' effective values; friction from polished to interlocked), not a prior.
+  static const std::vector<ModelParameter> known = {{"young", "pressure", &Material::young, 1e9, 1e12},
+                                                    {"friction", "dimensionless", &Material::friction, 0.05, 1.5}};
+  const auto found = std::find_if(known.begin(), known.end(), [&](const ModelParameter& p) { return p.name == name; });
+  if (found != known.end()) return *found;
+  std::string names;
+  for (const auto& p : known) names += (names.empty() ? "" : ", ") + p.name;
+  throw ConfigError("unknown model parameter '" + name + "' (known: " + names + ")");
+}
+
 bool register_mechanism(std::unique_ptr<Mechanism> m) {
   const std::string name = m->name();
   if (!catalogue().emplace(name, std::move(m)).second)

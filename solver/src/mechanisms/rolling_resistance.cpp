@@ -27,6 +27,8 @@ class RollingResistance final : public Mechanism {
     check_range(name(), parameters(v)[0], values[0]);
     v.law_options["rolling_resistance"] = {{"coefficient", values[0]}};
   }
+  // Both raise the mobilised shear force; only the dilation and the fluctuations tell them apart.
+  std::vector<std::string> partners() const override { return {"friction"}; }
 };
 
 }  // namespace

@@ -34,6 +34,8 @@ class StressDependentFriction final : public Mechanism {
     v.ballast.c1 = values[0];
     v.ballast.c2 = values[1];
   }
+  // Lightly loaded contacts' friction is mu0 + c1: the two trade off wherever few contacts are heavy.
+  std::vector<std::string> partners() const override { return {"c2", "friction"}; }
 };
 
 }  // namespace

@@ -1,4 +1,6 @@
 // The catalogue: registration, configuration, what each mechanism switches on.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "ballast/dem/mechanisms/frame_deflection.h"
@@ -29,6 +31,31 @@ TEST(DiagnosisMechanisms, CatalogueHoldsEachWithADescription) {
     FAIL() << "an unknown mechanism was found";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("contact_yielding"), std::string::npos);
+  }
+}
+
+TEST(DiagnosisMechanisms, EveryPartnerIsAParameterOfItsOwnOrOfTheModel) {
+  const ModelVariant v = hertz_mindlin_variant();
+  for (const Mechanism* m : registered_mechanisms()) {
+    const auto params = m->parameters(v);
+    for (const std::string& partner : m->partners()) {
+      EXPECT_NE(partner, params.front().name) << m->name() << ": the main parameter is refitted anyway";
+      const bool own = std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.name == partner; });
+      if (!own) {
+        EXPECT_NO_THROW(find_model_parameter(partner)) << m->name() << ": " << partner;
+      }
+    }
+  }
+  EXPECT_EQ(find_mechanism("contact_yielding").partners(), (std::vector<std::string>{"beta", "young"}));
+  const ModelParameter& young = find_model_parameter("young");
+  EXPECT_EQ(v.ballast.*(young.field), 150e9);
+  EXPECT_LT(young.lo, 20e9);  // ballast rock: 20-100 GPa
+  EXPECT_GT(young.hi, 150e9);
+  try {
+    find_model_parameter("poisson");
+    FAIL() << "an unknown model parameter was found";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("young, friction"), std::string::npos) << e.what();
   }
 }
 

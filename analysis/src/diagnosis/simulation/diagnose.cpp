@@ -141,9 +141,11 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
 using Refits = std::map<std::string, std::pair<Refit, dem::ModelVariant>>;
 
 // The base and each refitted variant on the held-out seeds, against the recordings.
+// `base_residuals` gets the unchanged model's residuals there, whose errors weigh later comparisons.
 HeldOut held_out_of(VariantRunner& runner, const dem::ModelVariant& base, const Refits& refits,
                     const FeatureTable& measured, const std::vector<TestRequest>& tests,
-                    const FeatureSettings& features, const DiagnosisSettings& settings) {
+                    const FeatureSettings& features, const DiagnosisSettings& settings,
+                    std::vector<Residual>& base_residuals) {
   std::vector<Recording> base_runs;
   try {
     base_runs = runner.run_all(base, tests, settings.held_out_seeds);
@@ -152,7 +154,8 @@ HeldOut held_out_of(VariantRunner& runner, const dem::ModelVariant& base, const 
     h.reason = std::string("on seeds the refit did not see, the unchanged model's simulations stopped: ") + e.what();
     return h;
   }
-  const std::vector<Residual> before = residuals(measured, feature_table(base_runs, features), settings.residuals);
+  base_residuals = residuals(measured, feature_table(base_runs, features), settings.residuals);
+  const std::vector<Residual>& before = base_residuals;
   std::vector<HeldOutCandidate> candidates;
   for (const auto& [name, refit] : refits) {
     double chi2 = std::numeric_limits<double>::infinity();
@@ -164,6 +167,33 @@ HeldOut held_out_of(VariantRunner& runner, const dem::ModelVariant& base, const 
     candidates.push_back({name, 1, chi2, 0});
   }
   return judge_held_out(settings.held_out_seeds, chi_square(before), before.size(), candidates, settings.rank);
+}
+
+// The partners' joint refit must also beat the main refit on the held-out seeds, by more than the
+// scatter; where it does not, the main refit stands.
+void judge_partners_held_out(VariantRunner& runner, JointFit& joint, const HeldOut& held_out,
+                             const std::vector<Residual>& held_out_before, const std::vector<TestRequest>& tests,
+                             const FeatureSettings& features, const DiagnosisSettings& settings) {
+  PartnerRefit& r = joint.refit;
+  const auto main = std::find_if(held_out.candidates.begin(), held_out.candidates.end(),
+                                 [&](const HeldOutCandidate& c) { return c.mechanism == r.mechanism; });
+  if (main == held_out.candidates.end()) return;
+  double chi2 = std::numeric_limits<double>::infinity();
+  try {
+    chi2 = chi_square_with_weights_of(held_out_before,
+                                      feature_table(runner.run_all(joint.variant, tests, held_out.seeds), features));
+  } catch (const SimulationFailed&) {
+    // counts as the worst, as in the refit
+  }
+  r.held_out_main = main->chi2;
+  r.held_out_joint = chi2;
+  std::ostringstream why;
+  why << std::setprecision(3) << "; on the held-out seeds " << main->chi2 << " alone, " << chi2 << " with "
+      << (r.names.size() == 1 ? "it" : "them");
+  r.reason += why.str();
+  if (chi2 < main->chi2 - settings.refit.tolerance) return;
+  r.kept = false;
+  r.reason += ", not better by more than the scatter";
 }
 
 // Candidate `mechanism` first, the others in their order.
@@ -296,10 +326,11 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       refits[name] = std::move(*refit);
       take_refitted(d.ranking, k, refits[name].first.chi2_after, d.residuals, settings.rank);
     }
+    std::vector<Residual> held_out_before;
     if (d.ranking.finding && !settings.held_out_seeds.empty()) {
       // Held-out seeds cost a simulation of the base and of each refitted variant: a fraction of
       // one refit's dozen evaluations.
-      d.held_out = held_out_of(runner, base, refits, measured, tests, features, settings);
+      d.held_out = held_out_of(runner, base, refits, measured, tests, features, settings, held_out_before);
       if (d.held_out->confirmed) {
         put_first(d.ranking, d.held_out->candidates.front().mechanism);
         d.ranking.reason += "; " + d.held_out->reason;
@@ -312,9 +343,18 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
       const auto& [r, fitted] = refits.at(d.ranking.candidates.front().mechanism);
       d.refit = r;
       d.fitted = fitted;
+      if (settings.refit_partners) {
+        if (auto joint = refit_partners(runner, base, dem::find_mechanism(r.mechanism), r.values, r.chi2_after,
+                                        d.residuals, tests, settings.seeds, features, settings.partners)) {
+          if (joint->refit.kept && d.held_out)
+            judge_partners_held_out(runner, *joint, *d.held_out, held_out_before, tests, features, settings);
+          if (joint->refit.kept) d.fitted = joint->variant;
+          d.partners = joint->refit;
+        }
+      }
       for (const auto& [name, other] : refits)
         if (name != r.mechanism) d.alternatives.push_back(other.first);
-      const std::vector<Recording> after = runner.run_all(fitted, tests, settings.seeds);
+      const std::vector<Recording> after = runner.run_all(d.fitted, tests, settings.seeds);
       d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, features), settings.residuals));
       d.errors_after = curve_errors(recordings, after);
     } else {
@@ -353,6 +393,7 @@ nlohmann::json Diagnosis::to_json() const {
   }
   for (const Refit& r : alternatives) j["alternatives"].push_back(refit_json(r));
   if (held_out) j["held_out"] = held_out->to_json();
+  if (partners) j["partners"] = partners->to_json();
   if (errors_after) j["errors_after"] = errors_after->to_json();
   j["fitted_variant"] = fitted.to_json();
   j["simulations"] = simulations;
@@ -401,6 +442,7 @@ std::string Diagnosis::markdown() const {
     md << ".\n";
   };
   if (refit) refit_line("Refit of", *refit);
+  if (partners) md << "\n" << partners->sentence() << "\n";
   for (const Refit& r : alternatives) refit_line(refit ? "Also refitted, ranked lower:" : "Refitted, not a finding:", r);
   if (held_out) {
     md << "\nHeld out: " << held_out->reason << ".\n\n| candidate | held-out chi-square | criterion |\n|---|---|---|\n";

@@ -17,7 +17,9 @@
 //      the signatures alone);
 //   4. on request, the refitted candidates simulated again on seeds the refit did not see
 //      (held_out.h): the finding must hold there;
-//   5. the paper's Eq. 1 errors of the medians before and after.
+//   5. the finding's main parameter refitted again together with its partners (partner_refit.h),
+//      kept where they earn their parameters (and hold on the held-out seeds);
+//   6. the paper's Eq. 1 errors of the medians before and after.
 // A candidate whose sensitivity runs stop (SimulationFailed: a sphere left the box, say) is reported
 // as failed and left out of the ranking; in a refit, an evaluation that stops counts as the worst
 // (an infinite chi-square), and a candidate whose every refit evaluation stops is dropped. Only the
@@ -34,6 +36,7 @@
 #include "ballast/analysis/diagnosis/attribution.h"
 #include "ballast/analysis/diagnosis/held_out.h"
 #include "ballast/analysis/diagnosis/line_minimum.h"
+#include "ballast/analysis/diagnosis/partner_refit.h"
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
 namespace ballast::analysis::diagnosis {
@@ -62,6 +65,12 @@ struct DiagnosisSettings {
   std::size_t refit_max = 4;
   // Specimen seeds the refit does not see (held_out.h); empty: the finding is the in-sample one.
   std::vector<std::uint64_t> held_out_seeds;
+  // The finding recalibrated together with its partners (partner_refit.h). Off by default, as the
+  // blind benchmark is measured without it (it scores the main parameter); the workflow's
+  // diagnosis of the paper's data switches it on, since there the Young's modulus of the
+  // Hertz-Mindlin fit must follow contact yielding.
+  bool refit_partners = false;
+  DescentSettings partners;
 };
 
 // The paper's Eq. 1 between the medians of recordings and simulations.
@@ -98,6 +107,7 @@ struct Diagnosis {
   std::optional<Refit> refit;       // of the finding
   std::vector<Refit> alternatives;  // the other candidates refitted (all of them where no finding)
   std::optional<HeldOut> held_out;  // where held_out_seeds were given and the ranking had a finding
+  std::optional<PartnerRefit> partners;  // of the finding, where it names partners; `fitted` has them if kept
   std::vector<Residual> residuals_after;
   std::optional<CurveErrors> errors_after;
   dem::ModelVariant fitted;  // the base, with the refitted mechanism switched on if any

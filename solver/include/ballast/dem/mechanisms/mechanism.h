@@ -40,6 +40,20 @@ struct MechanismParameter {
   double strength_exponent = 1;
 };
 
+// A parameter of the model itself (of the variant's ballast) that a refit may recalibrate together
+// with a mechanism it trades off against: contact yielding softens the contacts, so a Young's
+// modulus fitted without it comes out too high (the paper's Hertz-Mindlin set has 150 GPa, its CDM
+// set 60 GPa).
+struct ModelParameter {
+  std::string name;       // "young", "friction"
+  std::string dimension;  // as MechanismParameter's
+  double Material::*field;
+  double lo = 0, hi = 0;  // SI, admissible range
+};
+
+// Throws ConfigError naming the known ones.
+const ModelParameter& find_model_parameter(const std::string& name);
+
 class Mechanism {
  public:
   virtual ~Mechanism() = default;
@@ -52,6 +66,9 @@ class Mechanism {
   // Switches it on with `values` (SI, in parameters() order). Throws ConfigError for a value outside
   // its range or a variant it does not apply to.
   virtual void apply(ModelVariant& v, std::span<const double> values) const = 0;
+  // What a refit of this mechanism recalibrates together with its main parameter: names of its own
+  // further parameters and of model parameters (find_model_parameter) its effect trades off against.
+  virtual std::vector<std::string> partners() const { return {}; }
 };
 
 bool register_mechanism(std::unique_ptr<Mechanism> m);  // throws std::logic_error for a name used twice

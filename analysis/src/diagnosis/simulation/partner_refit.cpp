@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "ballast/analysis/diagnosis/attribution.h"
@@ -65,8 +65,9 @@ nlohmann::json PartnerRefit::to_json() const {
 std::string PartnerRefit::sentence() const {
   std::ostringstream s;
   s << std::setprecision(3) << "Refitted together with " << mechanism << "'s " << main_name << ":";
-  for (std::size_t k = 0; k < names.size(); ++k) s << " " << names[k] << " " << before[k] << " -> " << after[k];
-  s << " (" << main_name << " " << main_before << " -> " << main_after << "; SI); chi-square " << chi2_main << " -> "
+  for (std::size_t k = 0; k < names.size(); ++k)
+    s << (k ? ", " : " ") << names[k] << " " << before[k] << " -> " << after[k];
+  s << "; " << main_name << " " << main_before << " -> " << main_after << " (SI); chi-square " << chi2_main << " -> "
     << chi2_joint << " in " << evaluations << " evaluations; " << (kept ? "kept" : "not kept") << ": " << reason << ".";
   return s.str();
 }

@@ -57,6 +57,18 @@ TEST(DiagnosisScore, NothingAboveTheFloorIsNoPass) {
   EXPECT_FALSE(s.pass);
 }
 
+TEST(DiagnosisScore, TheMainParameterIsTheJointRefitsWhereItsPartnersWereKept) {
+  Diagnosis d = found_compliance();
+  PartnerRefit p;
+  p.mechanism = "frame_compliance";
+  p.main_before = 3.1e-7;
+  p.main_after = 2.7e-7;
+  d.partners = p;
+  EXPECT_NEAR(*score(d, kTruth).parameter_error, 0.1e-7 / 3e-7, 1e-12) << "not kept: the main refit's";
+  d.partners->kept = true;
+  EXPECT_NEAR(*score(d, kTruth).parameter_error, 0.3e-7 / 3e-7, 1e-12);
+}
+
 // A frame-compliance case whose diagnosis found it, for the benchmark's table.
 BenchmarkCaseResult found_case(const std::string& name) {
   BenchmarkCaseResult c;

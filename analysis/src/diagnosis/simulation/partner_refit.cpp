@@ -143,12 +143,7 @@ std::optional<JointFit> refit_partners(VariantRunner& runner, const dem::ModelVa
   why << std::setprecision(3) << "criterion " << alone << " alone, " << joint << " with " << r.names.size()
       << (r.names.size() == 1 ? " partner" : " partners") << " (BIC over " << n << " features)";
   r.reason = why.str();
-  if (r.kept) {
-    fit.variant = variant_at(min.x);
-  } else {
-    fit.variant = base;
-    m.apply(fit.variant, own_values);
-  }
+  fit.variant = variant_at(min.x);
   return fit;
 }
 

@@ -40,7 +40,7 @@ struct PartnerRefit {
 
 struct JointFit {
   PartnerRefit refit;
-  dem::ModelVariant variant;  // the base with the mechanism on at the joint values
+  dem::ModelVariant variant;  // the base with the mechanism on at the joint values, kept or not
 };
 
 // `values`: the mechanism's values (SI, parameters() order) where the main refit ended, with

@@ -27,7 +27,7 @@ TEST(DiagnosisPartnersHmToCdm, ContactYieldingIsRefittedTogetherWithTheModulusAn
   ASSERT_TRUE(d.refit.has_value()) << d.ranking.reason;
   ASSERT_TRUE(d.partners.has_value());
   const PartnerRefit& p = *d.partners;
-  EXPECT_EQ(p.names, (std::vector<std::string>{"beta", "young"}));
+  ASSERT_EQ(p.names, (std::vector<std::string>{"beta", "young"}));  // after[1] below is the modulus
   // Measured (2026-12-18): sigma_max 1.88 GPa alone, chi-square 8.5 over 6 features; jointly beta
   // 0.01 -> 0.0296, E 150 -> 135 GPa, sigma_max 1.82 GPa, chi-square 3.34 in 33 evaluations. The
   // 40-clump box's compression pins the modulus only weakly: the truth's 60 GPa is not reached.

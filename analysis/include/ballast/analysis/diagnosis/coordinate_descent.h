@@ -27,7 +27,7 @@ struct DescentMinimum {
   double value = 0;
   int evaluations = 0;  // distinct points
   int sweeps = 0;
-  bool converged = false;  // the last sweep gained no more than the tolerance
+  bool converged = false;  // the last sweep gained no more than the tolerance (also: nothing was finite)
 };
 
 // Throws AnalysisError for no coordinates or a coordinate line_minimum refuses.

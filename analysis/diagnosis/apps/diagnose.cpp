@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps_file, "JSON of sensitivity steps per mechanism, e.g. {\"frame_compliance\": {\"compliance\": 1e-7}}");
   app.add_flag("--no-refit", no_refit, "rank only");
   DiagnosisSettings s;
+  app.add_option("--fit-start", s.start_fit,
+                 "first fit this parameter of the model (young) to the recordings' compression slope B on the "
+                 "seeds, as the paper fitted its Hertz-Mindlin set, and diagnose from there");
   add_refit_options(app, s);
   app.add_option("--recordings-scale", recordings_scale,
                  "profile: carry full-scale recordings onto the profile's box by the inverse of its comparison "
@@ -48,6 +51,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const Study study = study_options.load();
+    if (!s.start_fit.empty()) dem::find_model_parameter(s.start_fit);  // an unknown name fails before any run
     s.seeds = seeds;
     s.mechanisms = mechanisms;
     s.refit_enabled = !no_refit;

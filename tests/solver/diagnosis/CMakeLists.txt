@@ -4,7 +4,8 @@ if(NOT TARGET ballast_diagnosis)
   add_subdirectory(${PROJECT_SOURCE_DIR}/analysis/diagnosis ${PROJECT_BINARY_DIR}/analysis/diagnosis)
 endif()
 ballast_add_test(diagnosis_units_test SOURCES features_test.cpp residuals_test.cpp attribution_test.cpp
-  line_minimum_test.cpp coordinate_descent_test.cpp held_out_test.cpp summary_check_test.cpp LIBS ballast_diagnosis)
+  line_minimum_test.cpp coordinate_descent_test.cpp monotone_root_test.cpp held_out_test.cpp summary_check_test.cpp
+  LIBS ballast_diagnosis)
 ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_test.cpp abrasion_test.cpp LIBS ballast_solver)
 # The reduced blind benchmark, in the default suite as issue 11 asks: 26 DEM tests on the tiny box, about
 # two minutes on an idle 2-core machine, more under load.
@@ -12,7 +13,7 @@ ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ball
 # A parallel batch of forward runs against one run at a time, runs that stop and further refits, on
 # the tiny box: about a minute.
 ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp further_refits_test.cpp
-  held_out_refit_test.cpp partner_refit_test.cpp LIBS ballast_diagnosis_sim)
+  held_out_refit_test.cpp partner_refit_test.cpp start_fit_test.cpp LIBS ballast_diagnosis_sim)
 # The blind benchmark's scorer on hand-made diagnoses, and its checks of the cases before any simulation.
 # And the programs' study options.
 ballast_add_test(diagnosis_score_test SOURCES score_test.cpp blind_cases_test.cpp study_options_test.cpp

@@ -247,15 +247,22 @@ CurveErrors curve_errors(const std::vector<Recording>& measured, const std::vect
   return e;
 }
 
-Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const std::vector<Recording>& recordings,
+Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const std::vector<Recording>& recordings,
                    const DiagnosisSettings& settings) {
+  Diagnosis d;
+  dem::ModelVariant base = given;
+  if (!settings.start_fit.empty()) {
+    StartFitResult start = fit_start(runner, given, recordings, settings.seeds, settings.start_fit,
+                                     settings.residuals.floor_fraction);
+    d.start_fit = start.fit;
+    base = start.variant;
+  }
   const std::vector<TestRequest> tests = tests_of(recordings);
   const FeatureSettings features = feature_settings(runner.study());
   const FeatureTable measured = feature_table(recordings, features);
   const std::vector<Recording> base_runs = runner.run_all(base, tests, settings.seeds);
   const FeatureTable base_features = feature_table(base_runs, features);
 
-  Diagnosis d;
   d.fitted = base;
   d.residuals = residuals(measured, base_features, settings.residuals);
   d.errors_before = curve_errors(recordings, base_runs);
@@ -369,6 +376,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& base, const s
 
 nlohmann::json Diagnosis::to_json() const {
   nlohmann::json j;
+  if (start_fit) j["start_fit"] = start_fit->to_json();
   j["residuals"] = residuals_json(residuals);
   j["null_chi2"] = ranking.null_chi2;
   j["finding"] = ranking.finding;
@@ -404,7 +412,9 @@ nlohmann::json Diagnosis::to_json() const {
 std::string Diagnosis::markdown() const {
   std::ostringstream md;
   md << std::setprecision(3);
-  md << "## Discrepancy diagnosis\n\n" << words << "\n";
+  md << "## Discrepancy diagnosis\n\n";
+  if (start_fit) md << start_fit->sentence() << "\n\n";
+  md << words << "\n";
   md << "| candidate | parameters | explains | criterion (null " << ranking.null_chi2 << ") |\n|---|---|---|---|\n";
   for (const Candidate& c : ranking.candidates)
     md << "| " << c.mechanism << (c.refitted ? " (refitted)" : "") << " | " << c.parameters << " | "

@@ -1,5 +1,6 @@
 #pragma once
 // The diagnosis from end to end (issue 11): locate, attribute, refit.
+//   0. on request, fit the base's modulus to the recordings' compression slope (start_fit.h);
 //   1. simulate the base variant for every test the recordings hold (compression; shear at each
 //      normal load), one run per seed, and compare features (residuals.h);
 //   2. simulate each candidate mechanism switched on at its typical parameters on the same seeds
@@ -37,6 +38,7 @@
 #include "ballast/analysis/diagnosis/held_out.h"
 #include "ballast/analysis/diagnosis/line_minimum.h"
 #include "ballast/analysis/diagnosis/partner_refit.h"
+#include "ballast/analysis/diagnosis/start_fit.h"
 #include "ballast/analysis/diagnosis/variant_runner.h"
 
 namespace ballast::analysis::diagnosis {
@@ -71,6 +73,9 @@ struct DiagnosisSettings {
   // Hertz-Mindlin fit must follow contact yielding.
   bool refit_partners = false;
   DescentSettings partners;
+  // A model parameter ("young") fitted to the recordings' compression slope before the diagnosis
+  // (start_fit.h), on the refit's seeds; empty: the model is diagnosed as given.
+  std::string start_fit;
 };
 
 // The paper's Eq. 1 between the medians of recordings and simulations.
@@ -99,6 +104,7 @@ struct FailedCandidate {
 };
 
 struct Diagnosis {
+  std::optional<StartFit> start_fit;  // where settings.start_fit names a parameter; the rest starts from it
   std::vector<Residual> residuals;
   Ranking ranking;
   std::vector<FailedCandidate> failed;

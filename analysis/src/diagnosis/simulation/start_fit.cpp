@@ -1,0 +1,123 @@
+#include "ballast/analysis/diagnosis/start_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "ballast/analysis/compression_metrics.h"
+#include "ballast/analysis/error.h"
+#include "ballast/analysis/recording_analysis.h"
+
+namespace ballast::analysis::diagnosis {
+namespace {
+
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+
+double standard_deviation(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+// A Hertzian contact's stiffness at a given force goes as E*^(2/3): the first step's slope.
+constexpr double kHertzExponent = 2.0 / 3.0;
+
+}  // namespace
+
+std::vector<double> compression_slopes(const std::vector<Recording>& recordings, const FeatureSettings& features) {
+  std::vector<double> slopes;
+  for (std::size_t k = 0; k < recordings.size(); ++k) {
+    const Recording& r = recordings[k];
+    if (r.meta.test_kind != TestKind::compression) continue;
+    const ForcePathSeries s = force_path_of(r, "recording " + std::to_string(k + 1));
+    slopes.push_back(compression_metrics(s.force, s.path, features.compression).stiffness);
+  }
+  if (slopes.size() < 2)
+    throw AnalysisError("start fit: the recordings hold " + std::to_string(slopes.size()) +
+                        " compression test(s); fitting to their slope needs at least two (for its scatter)");
+  return slopes;
+}
+
+StartFitResult fit_start(VariantRunner& runner, const dem::ModelVariant& base, const std::vector<Recording>& recordings,
+                         const std::vector<std::uint64_t>& seeds, const std::string& parameter, double floor_fraction,
+                         int max_evaluations) {
+  const dem::ModelParameter& p = dem::find_model_parameter(parameter);
+  const FeatureSettings features = feature_settings(runner.study());
+  const std::vector<double> measured = compression_slopes(recordings, features);
+  StartFit fit;
+  fit.parameter = parameter;
+  fit.before = base.ballast.*p.field;
+  fit.measured = mean(measured);
+  fit.standard_error = std::max(standard_deviation(measured), floor_fraction * std::abs(fit.measured)) /
+                       std::sqrt(static_cast<double>(measured.size()));
+  if (!(fit.measured > 0)) throw AnalysisError("start fit: the recordings' mean compression slope is not positive");
+
+  const double lo = std::log(p.lo), hi = std::log(p.hi), x0 = std::clamp(std::log(fit.before), lo, hi);
+  // The start and the bounds exactly: exp(log(x)) can be an ulp off x, and a chaotic packing turns an
+  // ulp of the modulus into another run.
+  auto value_at = [&](double log_value) {
+    if (log_value == lo) return p.lo;
+    if (log_value == hi) return p.hi;
+    return log_value == std::log(fit.before) ? fit.before : std::exp(log_value);
+  };
+  auto variant_at = [&](double log_value) {
+    dem::ModelVariant v = base;
+    v.ballast.*p.field = value_at(log_value);
+    return v;
+  };
+  std::vector<TestRequest> tests;
+  for (std::uint64_t seed : seeds) tests.push_back({TestKind::compression, 0, seed});
+  std::map<double, double> simulated;  // by log value: the simulations' mean B
+  auto g = [&](double log_value) {
+    const double b = mean(compression_slopes(runner.run_all(variant_at(log_value), tests), features));
+    if (!(b > 0)) throw AnalysisError("start fit: the simulations' mean compression slope is not positive");
+    simulated[log_value] = b;
+    return std::log(b / fit.measured);
+  };
+  const Root root = monotone_root(g, x0, kHertzExponent, lo, hi,
+                                  {std::log1p(fit.standard_error / fit.measured), max_evaluations});
+  fit.after = value_at(root.x);
+  fit.simulated_before = simulated.at(x0);
+  fit.simulated_after = simulated.at(root.x);
+  fit.evaluations = root.evaluations;
+  fit.converged = root.converged;
+  fit.at_bound = root.at_bound;
+  return {fit, variant_at(root.x)};
+}
+
+nlohmann::json StartFit::to_json() const {
+  return {{"parameter", parameter},
+          {"before", before},
+          {"after", after},
+          {"measured_slope", measured},
+          {"standard_error", standard_error},
+          {"simulated_slope_before", simulated_before},
+          {"simulated_slope_after", simulated_after},
+          {"evaluations", evaluations},
+          {"converged", converged},
+          {"at_bound", at_bound}};
+}
+
+std::string StartFit::sentence() const {
+  std::ostringstream s;
+  s << std::setprecision(3) << "The starting model was fitted to the recordings' compression slope first, as the "
+    << "paper fitted its Hertz-Mindlin set: " << parameter << " " << before << " -> " << after << " (SI), B "
+    << simulated_before / 1e6 << " -> " << simulated_after / 1e6 << " kN/mm against " << measured / 1e6 << " +- "
+    << standard_error / 1e6 << " kN/mm recorded (" << evaluations << " evaluations)";
+  if (converged) {
+    s << ".";
+  } else if (at_bound) {
+    s << "; the slope is not reached within the parameter's range, so what the packing lacks in stiffness at this "
+         "scale is not a matter of the "
+      << parameter << ".";
+  } else {
+    s << "; not within the standard error after the evaluations allowed.";
+  }
+  return s.str();
+}
+
+}  // namespace ballast::analysis::diagnosis

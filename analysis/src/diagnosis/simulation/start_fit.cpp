@@ -111,9 +111,8 @@ std::string StartFit::sentence() const {
   if (converged) {
     s << ".";
   } else if (at_bound) {
-    s << "; the slope is not reached within the parameter's range, so what the packing lacks in stiffness at this "
-         "scale is not a matter of the "
-      << parameter << ".";
+    s << "; the end of its range does not reach the recordings' B, so at this scale the packing, not " << parameter
+      << ", keeps the specimens too soft.";
   } else {
     s << "; not within the standard error after the evaluations allowed.";
   }

@@ -12,6 +12,7 @@
 
 #include "ballast/analysis/diagnosis/diagnose.h"
 #include "ballast/analysis/diagnosis/start_fit.h"
+#include "ballast/analysis/error.h"
 #include "ballast/config.h"
 #include "tiny_study.h"
 
@@ -39,7 +40,7 @@ TEST(DiagnosisStartFit, TheModulusIsFittedToTheRecordingsCompressionSlope) {
   EXPECT_DOUBLE_EQ(d.fitted.ballast.young, f.after);
   EXPECT_NE(d.markdown().find(f.sentence()), std::string::npos);
   EXPECT_DOUBLE_EQ(d.to_json().at("start_fit").at("after").get<double>(), f.after);
-  EXPECT_GT(std::abs(f.simulated_before - f.measured), f.standard_error) << "the start must be off for the test to mean anything";
+  EXPECT_GT(std::abs(f.simulated_before - f.measured), f.tolerance) << "the start must be off for the test to mean anything";
   // The slope was too soft, so the modulus goes up, inside its range, to the evaluated point whose
   // B is closest to the recordings'.
   EXPECT_GT(f.after, f.before) << f.sentence();
@@ -47,7 +48,9 @@ TEST(DiagnosisStartFit, TheModulusIsFittedToTheRecordingsCompressionSlope) {
   EXPECT_LT(std::abs(f.simulated_after - f.measured), std::abs(f.simulated_before - f.measured)) << f.sentence();
   EXPECT_GE(f.evaluations, 2);
   EXPECT_LE(f.evaluations, 6);
-  EXPECT_EQ(f.converged, std::abs(std::log(f.simulated_after / f.measured)) <= std::log1p(f.standard_error / f.measured));
+  EXPECT_DOUBLE_EQ(f.tolerance, std::hypot(f.standard_error, f.simulated_standard_error));
+  EXPECT_GE(f.simulated_standard_error, 0.02 * f.measured / std::sqrt(2.0));  // the floor
+  EXPECT_EQ(f.converged, std::abs(std::log(f.simulated_after / f.measured)) <= std::log1p(f.tolerance / f.measured));
   EXPECT_NE(f.sentence().find("young 1.5e+11 -> "), std::string::npos) << f.sentence();
 }
 
@@ -55,6 +58,13 @@ TEST(DiagnosisStartFit, AnUnknownParameterIsRefusedBeforeAnyRun) {
   const Study study = tiny_study();
   VariantRunner runner{study, "calcite_cdm", ""};
   EXPECT_THROW(fit_start(runner, model_variant(study, "calcite_hm"), {}, {1, 2}, "youngs", 0.02), ConfigError);
+  EXPECT_EQ(runner.simulations(), 0);
+}
+
+TEST(DiagnosisStartFit, OneSeedHasNoSpreadToJudgeBy) {
+  const Study study = tiny_study();
+  VariantRunner runner{study, "calcite_cdm", ""};
+  EXPECT_THROW(fit_start(runner, model_variant(study, "calcite_hm"), {}, {1}, "young", 0.02), AnalysisError);
   EXPECT_EQ(runner.simulations(), 0);
 }
 

@@ -36,9 +36,6 @@ std::vector<double> compression_slopes(const std::vector<Recording>& recordings,
     const ForcePathSeries s = force_path_of(r, "recording " + std::to_string(k + 1));
     slopes.push_back(compression_metrics(s.force, s.path, features.compression).stiffness);
   }
-  if (slopes.size() < 2)
-    throw AnalysisError("start fit: the recordings hold " + std::to_string(slopes.size()) +
-                        " compression test(s); fitting to their slope needs at least two (for its scatter)");
   return slopes;
 }
 
@@ -48,13 +45,19 @@ StartFitResult fit_start(VariantRunner& runner, const dem::ModelVariant& base, c
   const dem::ModelParameter& p = dem::find_model_parameter(parameter);
   const FeatureSettings features = feature_settings(runner.study());
   const std::vector<double> measured = compression_slopes(recordings, features);
+  if (measured.size() < 2 || seeds.size() < 2)
+    throw AnalysisError("start fit: " + std::to_string(measured.size()) + " compression recording(s) and " +
+                        std::to_string(seeds.size()) + " seed(s); each side needs at least two, for its scatter");
   StartFit fit;
   fit.parameter = parameter;
   fit.before = base.ballast.*p.field;
   fit.measured = mean(measured);
-  fit.standard_error = std::max(standard_deviation(measured), floor_fraction * std::abs(fit.measured)) /
-                       std::sqrt(static_cast<double>(measured.size()));
   if (!(fit.measured > 0)) throw AnalysisError("start fit: the recordings' mean compression slope is not positive");
+  const auto standard_error = [&](const std::vector<double>& v) {
+    return std::max(standard_deviation(v), floor_fraction * std::abs(fit.measured)) /
+           std::sqrt(static_cast<double>(v.size()));
+  };
+  fit.standard_error = standard_error(measured);
 
   const double lo = std::log(p.lo), hi = std::log(p.hi), x0 = std::clamp(std::log(fit.before), lo, hi);
   // The start and the bounds exactly: exp(log(x)) can be an ulp off x, and a chaotic packing turns an
@@ -71,18 +74,26 @@ StartFitResult fit_start(VariantRunner& runner, const dem::ModelVariant& base, c
   };
   std::vector<TestRequest> tests;
   for (std::uint64_t seed : seeds) tests.push_back({TestKind::compression, 0, seed});
-  std::map<double, double> simulated;  // by log value: the simulations' mean B
+  std::map<double, std::vector<double>> simulated;  // by log value: the simulations' B, one per seed
+  auto slopes_at = [&](double log_value) -> const std::vector<double>& {
+    if (!simulated.count(log_value))
+      simulated[log_value] = compression_slopes(runner.run_all(variant_at(log_value), tests), features);
+    return simulated[log_value];
+  };
   auto g = [&](double log_value) {
-    const double b = mean(compression_slopes(runner.run_all(variant_at(log_value), tests), features));
+    const double b = mean(slopes_at(log_value));
     if (!(b > 0)) throw AnalysisError("start fit: the simulations' mean compression slope is not positive");
-    simulated[log_value] = b;
     return std::log(b / fit.measured);
   };
-  const Root root = monotone_root(g, x0, kHertzExponent, lo, hi,
-                                  {std::log1p(fit.standard_error / fit.measured), max_evaluations});
+  // The difference is judged on its standard error, as the residuals' t: with the simulations'
+  // own spread (the start's) beside the recordings'. On the tiny box B scatters by a third from seed
+  // to seed, and the recordings' error alone asked for more than the chaos lets any modulus give.
+  fit.simulated_standard_error = standard_error(slopes_at(x0));
+  fit.tolerance = std::hypot(fit.standard_error, fit.simulated_standard_error);
+  const Root root = monotone_root(g, x0, kHertzExponent, lo, hi, {std::log1p(fit.tolerance / fit.measured), max_evaluations});
   fit.after = value_at(root.x);
-  fit.simulated_before = simulated.at(x0);
-  fit.simulated_after = simulated.at(root.x);
+  fit.simulated_before = mean(simulated.at(x0));
+  fit.simulated_after = mean(simulated.at(root.x));
   fit.evaluations = root.evaluations;
   fit.converged = root.converged;
   fit.at_bound = root.at_bound;
@@ -95,6 +106,8 @@ nlohmann::json StartFit::to_json() const {
           {"after", after},
           {"measured_slope", measured},
           {"standard_error", standard_error},
+          {"simulated_standard_error", simulated_standard_error},
+          {"tolerance", tolerance},
           {"simulated_slope_before", simulated_before},
           {"simulated_slope_after", simulated_after},
           {"evaluations", evaluations},
@@ -107,14 +120,15 @@ std::string StartFit::sentence() const {
   s << std::setprecision(3) << "The starting model was fitted to the recordings' compression slope first, as the "
     << "paper fitted its Hertz-Mindlin set: " << parameter << " " << before << " -> " << after << " (SI), B "
     << simulated_before / 1e6 << " -> " << simulated_after / 1e6 << " kN/mm against " << measured / 1e6 << " +- "
-    << standard_error / 1e6 << " kN/mm recorded (" << evaluations << " evaluations)";
+    << standard_error / 1e6 << " kN/mm recorded (to within " << tolerance / 1e6
+    << " kN/mm with the simulations' own spread; " << evaluations << " evaluations)";
   if (converged) {
     s << ".";
   } else if (at_bound) {
     s << "; the end of its range does not reach the recordings' B, so at this scale the packing, not " << parameter
       << ", keeps the specimens too soft.";
   } else {
-    s << "; not within the standard error after the evaluations allowed.";
+    s << "; not within that after the evaluations allowed.";
   }
   return s.str();
 }

@@ -4,7 +4,7 @@
 // Hertz-Mindlin set "to fit to the compression test" (Sect. 4). A model parameter
 // (dem::find_model_parameter: the Young's modulus) moves along its logarithm until the simulations'
 // mean B (the paper's slope over the study's window, compression_metrics.h) lies within the
-// recordings' standard error of theirs: monotone_root.h on log(B_sim / B_rec), the first step from
+// standard error of the difference (the recordings' and the simulations' at the start) of theirs: monotone_root.h on log(B_sim / B_rec), the first step from
 // B ~ E^(2/3) (a Hertzian contact's stiffness at a given force), the next ones from the secant.
 // Where the root lies beyond the parameter's range, the fit ends at the bound and says so: a small
 // box's loose packing can be softer than the recordings at any modulus a rock may have.
@@ -24,6 +24,8 @@ struct StartFit {
   std::string parameter;
   double before = 0, after = 0;                      // SI
   double measured = 0, standard_error = 0;           // N/m: the recordings' mean B and its standard error
+  double simulated_standard_error = 0;               // N/m: of the simulations' mean B at the start
+  double tolerance = 0;                              // N/m: the two standard errors combined: the fit's aim
   double simulated_before = 0, simulated_after = 0;  // N/m: the simulations' mean B
   int evaluations = 0;
   bool converged = false, at_bound = false;
@@ -37,12 +39,12 @@ struct StartFitResult {
   dem::ModelVariant variant;  // the base at the fitted value
 };
 
-// The recordings' B values, one per compression recording (the analysis's B over `features`' window).
-// Throws AnalysisError where they hold fewer than two compression tests.
+// The B values, one per compression recording (the analysis's B over `features`' window).
 std::vector<double> compression_slopes(const std::vector<Recording>& recordings, const FeatureSettings& features);
 
 // `floor_fraction`: the recordings' standard deviation is floored at this fraction of their mean, as
-// in the residuals (ResidualSettings). Throws ConfigError for an unknown parameter.
+// in the residuals (ResidualSettings), and so is the simulations'. Throws ConfigError for an
+// unknown parameter, AnalysisError for fewer than two compression recordings or seeds.
 StartFitResult fit_start(VariantRunner& runner, const dem::ModelVariant& base, const std::vector<Recording>& recordings,
                          const std::vector<std::uint64_t>& seeds, const std::string& parameter, double floor_fraction,
                          int max_evaluations = 6);

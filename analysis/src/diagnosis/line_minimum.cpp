@@ -41,7 +41,7 @@ Minimum line_minimum(const std::function<double(double)>& f, double x0, double s
     return out;
   };
 
-  for (int j = -reach; j <= reach; ++j) at(x0 + j * spacing);
+  for (double x : line_grid(x0, spacing, reach, lo, hi)) at(x);
   std::vector<Point> grid;
   for (const auto& [x, v] : seen) grid.push_back({x, v});
   const auto best = std::min_element(grid.begin(), grid.end(), [](const Point& a, const Point& b) { return a.f < b.f; });
@@ -91,6 +91,12 @@ Minimum line_minimum(const std::function<double(double)>& f, double x0, double s
     }
   }
   return done(m);
+}
+
+std::vector<double> line_grid(double x0, double spacing, int reach, double lo, double hi) {
+  std::vector<double> grid;
+  for (int j = -reach; j <= reach; ++j) grid.push_back(std::clamp(x0 + j * spacing, lo, hi));
+  return grid;
 }
 
 }  // namespace ballast::analysis::diagnosis

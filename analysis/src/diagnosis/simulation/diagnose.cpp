@@ -122,8 +122,13 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   // signature that explained nothing gives no guess: the scan is then round the step.
   const double scale = amplitude > 0 ? std::clamp(amplitude, 0.05, 20.0) : 1.0;
   const double guess = std::log(values[0]) + std::log(scale) / main.strength_exponent;
-  const Minimum min = line_minimum(objective, guess, std::log(4.0), 2, std::log(std::max(main.lo, 1e-300)),
-                                   std::log(main.hi), settings.refit);
+  const double lo = std::log(std::max(main.lo, 1e-300)), hi = std::log(main.hi);
+  std::vector<VariantRunner::Job> first_look;
+  for (double x : line_grid(guess, std::log(4.0), 2, lo, hi))
+    for (VariantRunner::Job& job : VariantRunner::jobs_of(variant_at(x).first, tests, settings.seeds))
+      first_look.push_back(std::move(job));
+  runner.prefetch(first_look);
+  const Minimum min = line_minimum(objective, guess, std::log(4.0), 2, lo, hi, settings.refit);
   if (!std::isfinite(min.value)) return std::nullopt;
   auto [fitted, fitted_values] = variant_at(min.x);
   Refit r;
@@ -146,6 +151,11 @@ HeldOut held_out_of(VariantRunner& runner, const dem::ModelVariant& base, const 
                     const FeatureTable& measured, const std::vector<TestRequest>& tests,
                     const FeatureSettings& features, const DiagnosisSettings& settings,
                     std::vector<Residual>& base_residuals) {
+  std::vector<VariantRunner::Job> all = VariantRunner::jobs_of(base, tests, settings.held_out_seeds);
+  for (const auto& [name, refit] : refits)
+    for (VariantRunner::Job& job : VariantRunner::jobs_of(refit.second, tests, settings.held_out_seeds))
+      all.push_back(std::move(job));
+  runner.prefetch(all);
   std::vector<Recording> base_runs;
   try {
     base_runs = runner.run_all(base, tests, settings.held_out_seeds);
@@ -260,6 +270,24 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
   const std::vector<TestRequest> tests = tests_of(recordings);
   const FeatureSettings features = feature_settings(runner.study());
   const FeatureTable measured = feature_table(recordings, features);
+  std::vector<const dem::Mechanism*> candidates;
+  if (settings.mechanisms.empty()) {
+    candidates = dem::registered_mechanisms();
+  } else {
+    for (const std::string& name : settings.mechanisms) candidates.push_back(&dem::find_mechanism(name));
+  }
+  std::vector<std::pair<const dem::Mechanism*, dem::ModelVariant>> steps;
+  // The base's runs and every candidate's at its step, as one batch.
+  std::vector<VariantRunner::Job> sensitivity = VariantRunner::jobs_of(base, tests, settings.seeds);
+  for (const dem::Mechanism* m : candidates) {
+    if (!m->applicable(base)) continue;
+    dem::ModelVariant on = base;
+    m->apply(on, step_values(*m, base, settings.steps));
+    if (on == base) continue;  // already switched on at its typical values: nothing to learn
+    for (VariantRunner::Job& job : VariantRunner::jobs_of(on, tests, settings.seeds)) sensitivity.push_back(std::move(job));
+    steps.emplace_back(m, std::move(on));
+  }
+  runner.prefetch(sensitivity);
   const std::vector<Recording> base_runs = runner.run_all(base, tests, settings.seeds);
   const FeatureTable base_features = feature_table(base_runs, features);
 
@@ -267,18 +295,8 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
   d.residuals = residuals(measured, base_features, settings.residuals);
   d.errors_before = curve_errors(recordings, base_runs);
 
-  std::vector<const dem::Mechanism*> candidates;
-  if (settings.mechanisms.empty()) {
-    candidates = dem::registered_mechanisms();
-  } else {
-    for (const std::string& name : settings.mechanisms) candidates.push_back(&dem::find_mechanism(name));
-  }
   std::vector<Signature> signatures;
-  for (const dem::Mechanism* m : candidates) {
-    if (!m->applicable(base)) continue;
-    dem::ModelVariant on = base;
-    m->apply(on, step_values(*m, base, settings.steps));
-    if (on == base) continue;  // already switched on at its typical values: nothing to learn
+  for (const auto& [m, on] : steps) {
     std::vector<Recording> runs;
     try {
       runs = runner.run_all(on, tests, settings.seeds);

@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -82,22 +83,64 @@ std::uint64_t specimen_seed(const TestRequest& r) {
   return z ^ (z >> 31);
 }
 
-const dem::Simulation& VariantRunner::specimen(std::uint64_t seed) {
-  if (auto found = specimens_.find(seed); found != specimens_.end()) return found->second;
-  const dem::SpecimenSettings settings = dem::specimen_settings(study_, specimen_model_, seed);
+std::filesystem::path VariantRunner::specimen_file(std::uint64_t seed) const {
   const nlohmann::json key = {{"recipe", study_.resolved["specimen"]}, {"clump", study_.resolved["clump"]},
                               {"model", specimen_model_}, {"seed", seed}, {"code", code_version()}};
-  const std::filesystem::path file = cache_.empty() ? "" : cache_ / ("specimen-" + hash_of(key.dump()) + ".snap");
-  if (!file.empty() && std::filesystem::exists(file)) {
-    dem::Simulation sim("cdm");
-    dem::read_specimen_info(file, &sim);
-    return specimens_.emplace(seed, std::move(sim)).first->second;
+  return cache_.empty() ? "" : cache_ / ("specimen-" + hash_of(key.dump()) + ".snap");
+}
+
+dem::Specimen VariantRunner::make_specimen(std::uint64_t seed) const {
+  const dem::SpecimenSettings settings = dem::specimen_settings(study_, specimen_model_, seed);
+  const dem::SpecimenCloud cloud = dem::specimen_cloud(study_.clump, study_.specimen, settings.ballast.density, seed);
+  return dem::make_specimen(settings, cloud);
+}
+
+const dem::Simulation& VariantRunner::specimen(std::uint64_t seed) {
+  make_specimens({seed});
+  return specimens_.at(seed);
+}
+
+void VariantRunner::make_specimens(const std::vector<std::uint64_t>& wanted) {
+  // The snapshots are read and written here, on this thread: the HDF5 library is not built to be
+  // called from two threads at once.
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t seed : wanted) {
+    if (specimens_.count(seed) || std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) continue;
+    const std::filesystem::path file = specimen_file(seed);
+    if (!file.empty() && std::filesystem::exists(file)) {
+      dem::Simulation sim("cdm");
+      dem::read_specimen_info(file, &sim);
+      specimens_.emplace(seed, std::move(sim));
+      continue;
+    }
+    seeds.push_back(seed);
   }
-  const dem::SpecimenCloud cloud =
-      dem::specimen_cloud(study_.clump, study_.specimen, settings.ballast.density, seed);
-  dem::Specimen made = dem::make_specimen(settings, cloud);
-  if (!file.empty()) dem::save_specimen(made, file);
-  return specimens_.emplace(seed, std::move(made.sim)).first->second;
+  // One specimen per thread, each engine on one OpenMP thread (its bits do not depend on the count).
+  std::vector<std::optional<dem::Specimen>> made(seeds.size());
+  std::vector<std::exception_ptr> failed(seeds.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    omp_set_num_threads(1);
+    for (std::size_t m; (m = next++) < seeds.size();) {
+      try {
+        made[m] = make_specimen(seeds[m]);
+      } catch (...) {
+        failed[m] = std::current_exception();
+      }
+    }
+  };
+  const int threads_before = omp_get_max_threads();
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < std::min(seeds.size(), static_cast<std::size_t>(threads_before)); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  omp_set_num_threads(threads_before);
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t m = 0; m < seeds.size(); ++m) {
+    if (const std::filesystem::path file = specimen_file(seeds[m]); !file.empty()) dem::save_specimen(*made[m], file);
+    specimens_.emplace(seeds[m], std::move(made[m]->sim));
+  }
 }
 
 Recording VariantRunner::run(const dem::ModelVariant& v, const TestRequest& r) { return run(v, r, study_); }
@@ -112,18 +155,30 @@ std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const 
   return run_all(jobs);
 }
 
-std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
-                                              const std::vector<std::uint64_t>& seeds) {
-  std::vector<TestRequest> requests;
+std::vector<VariantRunner::Job> VariantRunner::jobs_of(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
+                                                       const std::vector<std::uint64_t>& seeds) {
+  std::vector<Job> jobs;
   for (TestRequest t : tests)
     for (std::uint64_t seed : seeds) {
       t.seed = seed;
-      requests.push_back(t);
+      jobs.push_back({v, t, nullptr});
     }
-  return run_all(v, requests);
+  return jobs;
 }
 
-std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
+std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
+                                              const std::vector<std::uint64_t>& seeds) {
+  return run_all(jobs_of(v, tests, seeds));
+}
+
+std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) { return run_batch(jobs, false); }
+
+void VariantRunner::prefetch(const std::vector<Job>& jobs) { run_batch(jobs, true); }
+
+std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, bool prefetching) {
+  std::vector<Job> jobs = given;
+  for (Job& job : jobs)
+    if (!job.programme) job.programme = &study_;
   const std::size_t n = jobs.size();
   std::vector<Recording> out(n);
   std::vector<dem::TestPlan> plans;
@@ -153,9 +208,11 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
     } else if (std::find(hashes.begin(), hashes.begin() + static_cast<std::ptrdiff_t>(k), hashes[k]) ==
                hashes.begin() + static_cast<std::ptrdiff_t>(k)) {
       misses.push_back(k);
-      specimen(specimen_seed(job.request));  // made here, one at a time: the parallel runs below only read them
     }
   }
+  std::vector<std::uint64_t> seeds;
+  for (std::size_t k : misses) seeds.push_back(specimen_seed(jobs[k].request));
+  make_specimens(seeds);  // before the runs, which only read them
   // The runs are independent: one per thread, each engine on one OpenMP thread of its own. Plain
   // threads, not an OpenMP loop: inside one, every parallel region of the engine opens a nested team,
   // and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
@@ -191,7 +248,7 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
           continue;
         } catch (const dem::TestStopped& e) {
           stopped[m] = e.what();
-          abandon = true;
+          abandon = !prefetching;
           const std::lock_guard<std::mutex> lock(progress);
           std::cerr << "  simulation " << ++simulations_ << " stopped: " << describe(job.request) << ": " << e.what() << "\n";
           continue;
@@ -238,6 +295,7 @@ std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) {
     if (!cache_.empty()) write_hdf5(out[k], cache_ / ("run-" + hashes[k] + ".h5"));
     memo_[hashes[k]] = out[k];
   }
+  if (prefetching) return {};
   for (std::size_t k = 0; k < n; ++k)
     if (const auto why = failures_.find(hashes[k]); why != failures_.end())
       throw SimulationFailed(describe(jobs[k].request) + ": " + why->second);

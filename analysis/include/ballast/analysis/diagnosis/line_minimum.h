@@ -13,6 +13,7 @@
 // has narrowed to x_tolerance either side of the best, or after max_evaluations. An infinite or NaN
 // value (a simulation that stopped) counts as higher than any other.
 #include <functional>
+#include <vector>
 
 namespace ballast::analysis::diagnosis {
 
@@ -33,5 +34,10 @@ struct Minimum {
 // that is not positive, a reach below 1 or an empty interval.
 Minimum line_minimum(const std::function<double(double)>& f, double x0, double spacing, int reach, double lo,
                      double hi, const MinimiseSettings& settings = {});
+
+// The first look's points, x0 + j spacing for j = -reach ... reach clamped into [lo, hi] (repeats
+// left in), which line_minimum evaluates whatever they give: a caller whose evaluations are
+// simulations can run them as one batch beforehand.
+std::vector<double> line_grid(double x0, double spacing, int reach, double lo, double hi);
 
 }  // namespace ballast::analysis::diagnosis

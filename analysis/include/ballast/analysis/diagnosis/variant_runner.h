@@ -15,6 +15,7 @@
 #include "ballast/config.h"
 #include "ballast/dem/mechanisms/mechanism.h"
 #include "ballast/dem/simulation.h"
+#include "ballast/dem/specimen/make_specimen.h"
 #include "ballast/recording.h"
 
 namespace ballast::analysis::diagnosis {
@@ -59,9 +60,16 @@ class VariantRunner {
   struct Job {
     dem::ModelVariant variant;
     TestRequest request;
-    const Study* programme;  // the load programme (the study's own, or a jittered copy)
+    const Study* programme;  // the load programme (a jittered copy); null: the study's own
   };
   std::vector<Recording> run_all(const std::vector<Job>& jobs);
+  // What the caches do not hold of several batches, run as one so that both threads stay busy to
+  // its end (a batch's last run otherwise leaves the other thread idle), then read from the cache
+  // by the run_all calls that follow. A run that stops does not abandon the others: it is cached as
+  // a failure, for run_all to report. Never throws SimulationFailed.
+  void prefetch(const std::vector<Job>& jobs);
+  static std::vector<Job> jobs_of(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
+                                  const std::vector<std::uint64_t>& seeds);
   std::vector<Recording> run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& requests);
   // Every test on every seed (the tests' own seeds ignored), tests outermost.
   std::vector<Recording> run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
@@ -72,7 +80,14 @@ class VariantRunner {
   int cache_hits() const { return hits_; }
 
  private:
+  // The batch: `prefetching` keeps the others going where one run stops, and leaves the failure
+  // for a later run_all to throw.
+  std::vector<Recording> run_batch(const std::vector<Job>& jobs, bool prefetching);
   const dem::Simulation& specimen(std::uint64_t seed);
+  std::filesystem::path specimen_file(std::uint64_t seed) const;  // "" without a cache
+  dem::Specimen make_specimen(std::uint64_t seed) const;
+  // Those of `seeds` not yet made, made side by side, one per thread.
+  void make_specimens(const std::vector<std::uint64_t>& seeds);
   std::optional<Recording> cached(const std::string& hash, const nlohmann::json& key);
   std::optional<std::string> known_failure(const std::string& hash, const nlohmann::json& key);
   std::filesystem::path failure_file(const std::string& hash) const;

@@ -114,6 +114,24 @@ TEST(DiagnosisVariantRunner, AStoppedRunFailsTheBatchAndFailsAgainFromTheCache) 
   std::filesystem::remove_all(cache);
 }
 
+TEST(DiagnosisVariantRunner, APrefetchRunsOnPastAStoppedRunAndLeavesItsFailureForRunAll) {
+  const Study study = tiny_study();
+  const dem::ModelVariant base = model_variant(study, "calcite_cdm");
+  dem::ModelVariant collapsed = base;
+  collapse(collapsed);
+  const TestRequest seed1{TestKind::compression, 0, 1}, seed2{TestKind::compression, 0, 2};
+  VariantRunner runner(study, "calcite_cdm", "");
+  runner.prefetch({{collapsed, seed1, nullptr}, {base, seed1, nullptr}, {base, seed2, nullptr}});
+  // Unlike run_all's batch above, the two good runs were not abandoned: all three ran, and what
+  // follows reads them (or the failure) from memory.
+  EXPECT_EQ(runner.simulations(), 3);
+  const std::vector<Recording> good = runner.run_all(base, {seed1, seed2});
+  EXPECT_EQ(good.size(), 2u);
+  EXPECT_FALSE(good[1].values(channel::normal_force).empty());
+  EXPECT_THROW(runner.run(collapsed, seed1), SimulationFailed);
+  EXPECT_EQ(runner.simulations(), 3);
+}
+
 const FailedCandidate* failure_of(const Diagnosis& d, const std::string& mechanism) {
   for (const FailedCandidate& f : d.failed)
     if (f.mechanism == mechanism) return &f;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <mutex>
@@ -27,6 +28,37 @@
 
 namespace ballast::analysis::diagnosis {
 namespace {
+
+// body(m) for every m in [0, count) while `go` holds, the items taken in turn by as many plain threads
+// as OpenMP would use (this one among them), each engine on one OpenMP thread of its own. Plain
+// threads, not an OpenMP loop: inside one, every parallel region of the engine opens a nested team,
+// and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
+// (Those two runs were also wrong, which is how the neighbour search's reliance on getting the
+// threads it asked for was found: SolverDeterminism.ARunInsideAnotherParallelRegion...)
+// An exception is kept per item; the first is rethrown once every thread has ended.
+void on_threads(std::size_t count, const std::function<void(std::size_t)>& body,
+                const std::function<bool()>& go = [] { return true; }) {
+  std::vector<std::exception_ptr> failed(count);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    omp_set_num_threads(1);
+    for (std::size_t m; go() && (m = next++) < count;) {
+      try {
+        body(m);
+      } catch (...) {
+        failed[m] = std::current_exception();
+      }
+    }
+  };
+  const int threads_before = omp_get_max_threads();
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < std::min(count, static_cast<std::size_t>(threads_before)); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  omp_set_num_threads(threads_before);
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
+}
 
 // FNV-1a over the key's text: a file name, checked against the key stored inside the file.
 std::string hash_of(const std::string& text) {
@@ -115,28 +147,9 @@ void VariantRunner::make_specimens(const std::vector<std::uint64_t>& wanted) {
     }
     seeds.push_back(seed);
   }
-  // One specimen per thread, each engine on one OpenMP thread (its bits do not depend on the count).
+  // One specimen per thread (its bits do not depend on the thread count).
   std::vector<std::optional<dem::Specimen>> made(seeds.size());
-  std::vector<std::exception_ptr> failed(seeds.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    omp_set_num_threads(1);
-    for (std::size_t m; (m = next++) < seeds.size();) {
-      try {
-        made[m] = make_specimen(seeds[m]);
-      } catch (...) {
-        failed[m] = std::current_exception();
-      }
-    }
-  };
-  const int threads_before = omp_get_max_threads();
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < std::min(seeds.size(), static_cast<std::size_t>(threads_before)); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  omp_set_num_threads(threads_before);
-  for (const std::exception_ptr& e : failed)
-    if (e) std::rethrow_exception(e);
+  on_threads(seeds.size(), [&](std::size_t m) { made[m] = make_specimen(seeds[m]); });
   for (std::size_t m = 0; m < seeds.size(); ++m) {
     if (const std::filesystem::path file = specimen_file(seeds[m]); !file.empty()) dem::save_specimen(*made[m], file);
     specimens_.emplace(seeds[m], std::move(made[m]->sim));
@@ -213,14 +226,9 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, b
   std::vector<std::uint64_t> seeds;
   for (std::size_t k : misses) seeds.push_back(specimen_seed(jobs[k].request));
   make_specimens(seeds);  // before the runs, which only read them
-  // The runs are independent: one per thread, each engine on one OpenMP thread of its own. Plain
-  // threads, not an OpenMP loop: inside one, every parallel region of the engine opens a nested team,
-  // and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
-  // (Those two runs were also wrong, which is how the neighbour search's reliance on getting the
-  // threads it asked for was found: SolverDeterminism.ARunInsideAnotherParallelRegion...)
+  // The runs are independent: one per thread (on_threads).
   // Once one run of the batch has stopped the batch fails, so the runs still going are abandoned
   // at their next sample and those not started are skipped; the runs that ended are cached.
-  std::vector<std::exception_ptr> failed(misses.size());
   std::vector<std::optional<std::string>> stopped(misses.size());
   std::vector<char> ran(misses.size(), 0);
   std::atomic<bool> abandon{false};
@@ -229,60 +237,44 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, b
   control.on_sample = [&](const dem::Simulation&, const dem::Rig&) {
     if (abandon) throw Abandoned{};
   };
-  std::atomic<std::size_t> next{0};
   std::mutex progress;
-  const auto work = [&] {
-    omp_set_num_threads(1);
-    for (std::size_t m; !abandon && (m = next++) < misses.size();) {
-      try {
-        const std::size_t k = misses[m];
-        const Job& job = jobs[k];
-        const auto started = std::chrono::steady_clock::now();
-        dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
-        setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
-        dem::RiggedTest test = dem::rig_test(specimens_.at(specimen_seed(job.request)), setup);
-        Recording rec;
-        try {
-          rec = dem::run_test(std::move(test), plans[k], control).recording;
-        } catch (const Abandoned&) {
-          continue;
-        } catch (const dem::TestStopped& e) {
-          stopped[m] = e.what();
-          abandon = !prefetching;
-          const std::lock_guard<std::mutex> lock(progress);
-          std::cerr << "  simulation " << ++simulations_ << " stopped: " << describe(job.request) << ": " << e.what() << "\n";
-          continue;
-        }
-        rec.meta.source = Source::simulation;
-        rec.meta.ballast = job.variant.ballast.name;
-        rec.meta.test_kind = job.request.kind;
-        rec.meta.normal_load = job.request.normal_load;
-        rec.meta.repeat = static_cast<int>(job.request.seed);
-        rec.meta.seed = specimen_seed(job.request);  // the repeat is job.request.seed
-        rec.meta.parameters = keys[k];
-        rec.meta.code_version = code_version();
-        out[k] = std::move(rec);
-        ran[m] = 1;
-        // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
-        const std::lock_guard<std::mutex> lock(progress);
-        std::cerr << "  simulation " << ++simulations_ << " (" << hits_ << " from the cache): " << describe(job.request)
-                  << ", " << std::fixed << std::setprecision(1)
-                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
-                  << std::defaultfloat;
-      } catch (...) {
-        failed[m] = std::current_exception();
-      }
+  const auto run_one = [&](std::size_t m) {
+    const std::size_t k = misses[m];
+    const Job& job = jobs[k];
+    const auto started = std::chrono::steady_clock::now();
+    dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
+    setup.plate_tilt_compliance = job.variant.plate_tilt_compliance;
+    dem::RiggedTest test = dem::rig_test(specimens_.at(specimen_seed(job.request)), setup);
+    Recording rec;
+    try {
+      rec = dem::run_test(std::move(test), plans[k], control).recording;
+    } catch (const Abandoned&) {
+      return;
+    } catch (const dem::TestStopped& e) {
+      stopped[m] = e.what();
+      abandon = !prefetching;
+      const std::lock_guard<std::mutex> lock(progress);
+      std::cerr << "  simulation " << ++simulations_ << " stopped: " << describe(job.request) << ": " << e.what() << "\n";
+      return;
     }
+    rec.meta.source = Source::simulation;
+    rec.meta.ballast = job.variant.ballast.name;
+    rec.meta.test_kind = job.request.kind;
+    rec.meta.normal_load = job.request.normal_load;
+    rec.meta.repeat = static_cast<int>(job.request.seed);
+    rec.meta.seed = specimen_seed(job.request);  // the repeat is job.request.seed
+    rec.meta.parameters = keys[k];
+    rec.meta.code_version = code_version();
+    out[k] = std::move(rec);
+    ran[m] = 1;
+    // One line per simulation run (cache hits are silent): a diagnosis runs dozens to hundreds.
+    const std::lock_guard<std::mutex> lock(progress);
+    std::cerr << "  simulation " << ++simulations_ << " (" << hits_ << " from the cache): " << describe(job.request)
+              << ", " << std::fixed << std::setprecision(1)
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
+              << std::defaultfloat;
   };
-  const int threads_before = omp_get_max_threads();
-  const std::size_t threads = std::min(misses.size(), static_cast<std::size_t>(threads_before));
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  omp_set_num_threads(threads_before);
-  for (const std::exception_ptr& e : failed)
-    if (e) std::rethrow_exception(e);
+  on_threads(misses.size(), run_one, [&] { return !abandon; });
   for (std::size_t m = 0; m < misses.size(); ++m) {
     const std::size_t k = misses[m];
     if (stopped[m]) {

@@ -114,22 +114,26 @@ TEST(DiagnosisVariantRunner, AStoppedRunFailsTheBatchAndFailsAgainFromTheCache) 
   std::filesystem::remove_all(cache);
 }
 
-TEST(DiagnosisVariantRunner, APrefetchRunsOnPastAStoppedRunAndLeavesItsFailureForRunAll) {
+TEST(DiagnosisVariantRunner, APrefetchAbandonsOnlyTheBatchOfAStoppedRunAndLeavesItsFailureForRunAll) {
   const Study study = tiny_study();
   const dem::ModelVariant base = model_variant(study, "calcite_cdm");
   dem::ModelVariant collapsed = base;
   collapse(collapsed);
   const TestRequest seed1{TestKind::compression, 0, 1}, seed2{TestKind::compression, 0, 2};
   VariantRunner runner(study, "calcite_cdm", "");
-  runner.prefetch({{collapsed, seed1, nullptr}, {base, seed1, nullptr}, {base, seed2, nullptr}});
-  // Unlike run_all's batch above, the two good runs were not abandoned: all three ran, and what
-  // follows reads them (or the failure) from memory.
-  EXPECT_EQ(runner.simulations(), 3);
+  runner.prefetch({{{collapsed, seed1, nullptr}, {collapsed, seed2, nullptr}}, {{base, seed1, nullptr}, {base, seed2, nullptr}}});
+  // The collapsed batch stopped (its second run abandoned or never started, as run_all's batch
+  // above); the other batch ran whole, and what follows reads it, or the failure, from memory.
+  EXPECT_GE(runner.simulations(), 3);  // a stop counts as a simulation, an abandoned run does not
+  EXPECT_LE(runner.simulations(), 4);
+  const int ran = runner.simulations();
   const std::vector<Recording> good = runner.run_all(base, {seed1, seed2});
   EXPECT_EQ(good.size(), 2u);
   EXPECT_FALSE(good[1].values(channel::normal_force).empty());
-  EXPECT_THROW(runner.run(collapsed, seed1), SimulationFailed);
-  EXPECT_EQ(runner.simulations(), 3);
+  EXPECT_EQ(runner.simulations(), ran);
+  // A batch with a failure known fails before it runs anything, seed 2's run included.
+  EXPECT_THROW(runner.run_all(collapsed, {seed2, seed1}), SimulationFailed);
+  EXPECT_EQ(runner.simulations(), ran);
 }
 
 const FailedCandidate* failure_of(const Diagnosis& d, const std::string& mechanism) {

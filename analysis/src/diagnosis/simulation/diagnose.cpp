@@ -123,10 +123,9 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   const double scale = amplitude > 0 ? std::clamp(amplitude, 0.05, 20.0) : 1.0;
   const double guess = std::log(values[0]) + std::log(scale) / main.strength_exponent;
   const double lo = std::log(std::max(main.lo, 1e-300)), hi = std::log(main.hi);
-  std::vector<VariantRunner::Job> first_look;
+  std::vector<std::vector<VariantRunner::Job>> first_look;
   for (double x : line_grid(guess, std::log(4.0), 2, lo, hi))
-    for (VariantRunner::Job& job : VariantRunner::jobs_of(variant_at(x).first, tests, settings.seeds))
-      first_look.push_back(std::move(job));
+    first_look.push_back(VariantRunner::jobs_of(variant_at(x).first, tests, settings.seeds));
   runner.prefetch(first_look);
   const Minimum min = line_minimum(objective, guess, std::log(4.0), 2, lo, hi, settings.refit);
   if (!std::isfinite(min.value)) return std::nullopt;
@@ -151,10 +150,8 @@ HeldOut held_out_of(VariantRunner& runner, const dem::ModelVariant& base, const 
                     const FeatureTable& measured, const std::vector<TestRequest>& tests,
                     const FeatureSettings& features, const DiagnosisSettings& settings,
                     std::vector<Residual>& base_residuals) {
-  std::vector<VariantRunner::Job> all = VariantRunner::jobs_of(base, tests, settings.held_out_seeds);
-  for (const auto& [name, refit] : refits)
-    for (VariantRunner::Job& job : VariantRunner::jobs_of(refit.second, tests, settings.held_out_seeds))
-      all.push_back(std::move(job));
+  std::vector<std::vector<VariantRunner::Job>> all = {VariantRunner::jobs_of(base, tests, settings.held_out_seeds)};
+  for (const auto& [name, refit] : refits) all.push_back(VariantRunner::jobs_of(refit.second, tests, settings.held_out_seeds));
   runner.prefetch(all);
   std::vector<Recording> base_runs;
   try {
@@ -278,13 +275,13 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
   }
   std::vector<std::pair<const dem::Mechanism*, dem::ModelVariant>> steps;
   // The base's runs and every candidate's at its step, as one batch.
-  std::vector<VariantRunner::Job> sensitivity = VariantRunner::jobs_of(base, tests, settings.seeds);
+  std::vector<std::vector<VariantRunner::Job>> sensitivity = {VariantRunner::jobs_of(base, tests, settings.seeds)};
   for (const dem::Mechanism* m : candidates) {
     if (!m->applicable(base)) continue;
     dem::ModelVariant on = base;
     m->apply(on, step_values(*m, base, settings.steps));
     if (on == base) continue;  // already switched on at its typical values: nothing to learn
-    for (VariantRunner::Job& job : VariantRunner::jobs_of(on, tests, settings.seeds)) sensitivity.push_back(std::move(job));
+    sensitivity.push_back(VariantRunner::jobs_of(on, tests, settings.seeds));
     steps.emplace_back(m, std::move(on));
   }
   runner.prefetch(sensitivity);

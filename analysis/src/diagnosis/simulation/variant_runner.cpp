@@ -29,20 +29,19 @@
 namespace ballast::analysis::diagnosis {
 namespace {
 
-// body(m) for every m in [0, count) while `go` holds, the items taken in turn by as many plain threads
+// body(m) for every m in [0, count), the items taken in turn by as many plain threads
 // as OpenMP would use (this one among them), each engine on one OpenMP thread of its own. Plain
 // threads, not an OpenMP loop: inside one, every parallel region of the engine opens a nested team,
 // and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
 // (Those two runs were also wrong, which is how the neighbour search's reliance on getting the
 // threads it asked for was found: SolverDeterminism.ARunInsideAnotherParallelRegion...)
 // An exception is kept per item; the first is rethrown once every thread has ended.
-void on_threads(std::size_t count, const std::function<void(std::size_t)>& body,
-                const std::function<bool()>& go = [] { return true; }) {
+void on_threads(std::size_t count, const std::function<void(std::size_t)>& body) {
   std::vector<std::exception_ptr> failed(count);
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     omp_set_num_threads(1);
-    for (std::size_t m; go() && (m = next++) < count;) {
+    for (std::size_t m; (m = next++) < count;) {
       try {
         body(m);
       } catch (...) {
@@ -184,14 +183,24 @@ std::vector<Recording> VariantRunner::run_all(const dem::ModelVariant& v, const 
   return run_all(jobs_of(v, tests, seeds));
 }
 
-std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) { return run_batch(jobs, false); }
+std::vector<Recording> VariantRunner::run_all(const std::vector<Job>& jobs) { return run_batch({jobs}, false); }
 
-void VariantRunner::prefetch(const std::vector<Job>& jobs) { run_batch(jobs, true); }
+void VariantRunner::prefetch(const std::vector<std::vector<Job>>& batches) { run_batch(batches, true); }
 
-std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, bool prefetching) {
-  std::vector<Job> jobs = given;
-  for (Job& job : jobs)
-    if (!job.programme) job.programme = &study_;
+std::vector<Recording> VariantRunner::run_batch(const std::vector<std::vector<Job>>& batches, bool prefetching) {
+  std::vector<Job> jobs;
+  std::vector<std::size_t> batch_of;
+  for (std::size_t b = 0; b < batches.size(); ++b)
+    for (Job job : batches[b]) {
+      if (!job.programme) job.programme = &study_;
+      jobs.push_back(std::move(job));
+      batch_of.push_back(b);
+    }
+  // A batch fails as a whole once one of its runs stops: the others are abandoned at their next
+  // sample, or not started. (A variant that sends a sphere out of the box can leave another run
+  // of it crawling, every step rebuilding the lists round spheres metres away: measured, two such
+  // runs went on for 40 minutes once nothing abandoned them.)
+  std::vector<std::atomic<bool>> abandoned(batches.size());
   const std::size_t n = jobs.size();
   std::vector<Recording> out(n);
   std::vector<dem::TestPlan> plans;
@@ -216,8 +225,10 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, b
     if (const std::optional<Recording> found = cached(hashes[k], keys[k])) {
       out[k] = *found;
       ++hits_;
-    } else if (known_failure(hashes[k], keys[k])) {
+    } else if (const auto why = known_failure(hashes[k], keys[k])) {
       ++hits_;
+      if (!prefetching) throw SimulationFailed(describe(job.request) + ": " + *why);
+      abandoned[batch_of[k]] = true;
     } else if (std::find(hashes.begin(), hashes.begin() + static_cast<std::ptrdiff_t>(k), hashes[k]) ==
                hashes.begin() + static_cast<std::ptrdiff_t>(k)) {
       misses.push_back(k);
@@ -226,20 +237,19 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, b
   std::vector<std::uint64_t> seeds;
   for (std::size_t k : misses) seeds.push_back(specimen_seed(jobs[k].request));
   make_specimens(seeds);  // before the runs, which only read them
-  // The runs are independent: one per thread (on_threads).
-  // Once one run of the batch has stopped the batch fails, so the runs still going are abandoned
-  // at their next sample and those not started are skipped; the runs that ended are cached.
+  // The runs are independent: one per thread (on_threads); the runs that ended are cached.
   std::vector<std::optional<std::string>> stopped(misses.size());
   std::vector<char> ran(misses.size(), 0);
-  std::atomic<bool> abandon{false};
   struct Abandoned {};
-  dem::RunControl control;
-  control.on_sample = [&](const dem::Simulation&, const dem::Rig&) {
-    if (abandon) throw Abandoned{};
-  };
   std::mutex progress;
   const auto run_one = [&](std::size_t m) {
     const std::size_t k = misses[m];
+    std::atomic<bool>& abandon = abandoned[batch_of[k]];
+    if (abandon) return;
+    dem::RunControl control;
+    control.on_sample = [&](const dem::Simulation&, const dem::Rig&) {
+      if (abandon) throw Abandoned{};
+    };
     const Job& job = jobs[k];
     const auto started = std::chrono::steady_clock::now();
     dem::RigSetup setup = dem::rig_setup(study_, job.variant.ballast, job.variant.law, job.variant.law_options);
@@ -252,7 +262,7 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, b
       return;
     } catch (const dem::TestStopped& e) {
       stopped[m] = e.what();
-      abandon = !prefetching;
+      abandon = true;
       const std::lock_guard<std::mutex> lock(progress);
       std::cerr << "  simulation " << ++simulations_ << " stopped: " << describe(job.request) << ": " << e.what() << "\n";
       return;
@@ -274,7 +284,7 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<Job>& given, b
               << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n"
               << std::defaultfloat;
   };
-  on_threads(misses.size(), run_one, [&] { return !abandon; });
+  on_threads(misses.size(), run_one);
   for (std::size_t m = 0; m < misses.size(); ++m) {
     const std::size_t k = misses[m];
     if (stopped[m]) {

@@ -56,7 +56,7 @@ class VariantRunner {
   // A batch: what the caches do not hold runs in parallel, one simulation per thread; the results
   // come back in the jobs' order and equal those of one run() each. If a run stops, SimulationFailed
   // names the first job (in the batch's order) known to stop; the runs still going are abandoned,
-  // those that ended are cached.
+  // those that ended are cached. A job whose failure is known already fails the batch before any run.
   struct Job {
     dem::ModelVariant variant;
     TestRequest request;
@@ -65,9 +65,10 @@ class VariantRunner {
   std::vector<Recording> run_all(const std::vector<Job>& jobs);
   // What the caches do not hold of several batches, run as one so that both threads stay busy to
   // its end (a batch's last run otherwise leaves the other thread idle), then read from the cache
-  // by the run_all calls that follow. A run that stops does not abandon the others: it is cached as
-  // a failure, for run_all to report. Never throws SimulationFailed.
-  void prefetch(const std::vector<Job>& jobs);
+  // by the run_all calls that follow. Where a run stops, only the rest of its own batch is
+  // abandoned (as run_all would), and the failure is cached for run_all to report; a batch with a
+  // failure already known is not run. Never throws SimulationFailed.
+  void prefetch(const std::vector<std::vector<Job>>& batches);
   static std::vector<Job> jobs_of(const dem::ModelVariant& v, const std::vector<TestRequest>& tests,
                                   const std::vector<std::uint64_t>& seeds);
   std::vector<Recording> run_all(const dem::ModelVariant& v, const std::vector<TestRequest>& requests);
@@ -80,9 +81,8 @@ class VariantRunner {
   int cache_hits() const { return hits_; }
 
  private:
-  // The batch: `prefetching` keeps the others going where one run stops, and leaves the failure
-  // for a later run_all to throw.
-  std::vector<Recording> run_batch(const std::vector<Job>& jobs, bool prefetching);
+  // The batches' runs side by side; with `prefetching`, failures are left for a later run_all to throw.
+  std::vector<Recording> run_batch(const std::vector<std::vector<Job>>& batches, bool prefetching);
   const dem::Simulation& specimen(std::uint64_t seed);
   std::filesystem::path specimen_file(std::uint64_t seed) const;  // "" without a cache
   dem::Specimen make_specimen(std::uint64_t seed) const;

@@ -4,13 +4,6 @@
 #include <numeric>
 
 namespace ballast::analysis::diagnosis {
-namespace {
-
-struct Moments {
-  double mean = 0, sd = 0;
-  std::size_t n = 0;
-};
-
 Moments moments(const std::vector<double>& v) {
   Moments m;
   m.n = v.size();
@@ -20,8 +13,6 @@ Moments moments(const std::vector<double>& v) {
   m.sd = std::sqrt(ss / static_cast<double>(m.n - 1));
   return m;
 }
-
-}  // namespace
 
 std::vector<Residual> residuals(const FeatureTable& measured, const FeatureTable& simulated,
                                 const ResidualSettings& settings) {

@@ -4,24 +4,15 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
-#include <numeric>
 #include <sstream>
 
 #include "ballast/analysis/compression_metrics.h"
 #include "ballast/analysis/error.h"
+#include "ballast/analysis/diagnosis/residuals.h"
 #include "ballast/analysis/recording_analysis.h"
 
 namespace ballast::analysis::diagnosis {
 namespace {
-
-double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
-
-double standard_deviation(const std::vector<double>& v) {
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
 
 // A Hertzian contact's stiffness at a given force goes as E*^(2/3): the first step's slope.
 constexpr double kHertzExponent = 2.0 / 3.0;
@@ -51,11 +42,10 @@ StartFitResult fit_start(VariantRunner& runner, const dem::ModelVariant& base, c
   StartFit fit;
   fit.parameter = parameter;
   fit.before = base.ballast.*p.field;
-  fit.measured = mean(measured);
+  fit.measured = moments(measured).mean;
   if (!(fit.measured > 0)) throw AnalysisError("start fit: the recordings' mean compression slope is not positive");
   const auto standard_error = [&](const std::vector<double>& v) {
-    return std::max(standard_deviation(v), floor_fraction * std::abs(fit.measured)) /
-           std::sqrt(static_cast<double>(v.size()));
+    return std::max(moments(v).sd, floor_fraction * std::abs(fit.measured)) / std::sqrt(static_cast<double>(v.size()));
   };
   fit.standard_error = standard_error(measured);
 
@@ -81,7 +71,7 @@ StartFitResult fit_start(VariantRunner& runner, const dem::ModelVariant& base, c
     return simulated[log_value];
   };
   auto g = [&](double log_value) {
-    const double b = mean(slopes_at(log_value));
+    const double b = moments(slopes_at(log_value)).mean;
     if (!(b > 0)) throw AnalysisError("start fit: the simulations' mean compression slope is not positive");
     return std::log(b / fit.measured);
   };
@@ -92,8 +82,8 @@ StartFitResult fit_start(VariantRunner& runner, const dem::ModelVariant& base, c
   fit.tolerance = std::hypot(fit.standard_error, fit.simulated_standard_error);
   const Root root = monotone_root(g, x0, kHertzExponent, lo, hi, {std::log1p(fit.tolerance / fit.measured), max_evaluations});
   fit.after = value_at(root.x);
-  fit.simulated_before = mean(simulated.at(x0));
-  fit.simulated_after = mean(simulated.at(root.x));
+  fit.simulated_before = moments(simulated.at(x0)).mean;
+  fit.simulated_after = moments(simulated.at(root.x)).mean;
   fit.evaluations = root.evaluations;
   fit.converged = root.converged;
   fit.at_bound = root.at_bound;

@@ -7,6 +7,7 @@
 // sqrt(s_rec^2/n_rec + s_sim^2/n_sim): with two or three repeats a side, a difference of one scatter
 // is often chance. Standard deviations are floored at floor_fraction of the recordings' mean, so that
 // repeats that happen to agree closely do not turn any difference into a finding.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct Residual {
 struct ResidualSettings {
   double floor_fraction = 0.02;  // of |measured mean|
 };
+
+// Mean and sample standard deviation (n - 1) of repeats; sd is NaN for fewer than two.
+struct Moments {
+  double mean = 0, sd = 0;
+  std::size_t n = 0;
+};
+Moments moments(const std::vector<double>& v);
 
 // Features present on both sides with at least two repeats each, in key order.
 std::vector<Residual> residuals(const FeatureTable& measured, const FeatureTable& simulated,

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
                  << ", vertical path x " << onto.vertical << ", shear path x " << onto.horizontal << ".\n\n";
     VariantRunner runner(study, model, cache);
     const Diagnosis d = diagnose(runner, model_variant(study, model), measured, s);
-    std::fputs((provenance.str() + d.words).c_str(), stdout);
+    std::fputs((provenance.str() + d.lead()).c_str(), stdout);
     nlohmann::json doc = d.to_json();
     doc["recordings"] = {{"folder", recordings},
                          {"source", surrogate ? "surrogate" : "experiment"},

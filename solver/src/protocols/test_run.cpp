@@ -76,6 +76,10 @@ class TestRun {
           sample(control);
         else if ((step - state_.record_from) % watch_every_ == 0)
           recorder_->watch(sim_, rig_);
+      } else if (step % sample_every_ == 0) {
+        // A shear test's consolidation records nothing, but its specimen can fail as well; unwatched,
+        // a servo waiting for a load that escaped spheres no longer carry ran on for 40 minutes.
+        stop_if_failed();
       }
       if (plan_.shear && !state_.shearing && servo_->programme().finished()) start_shearing();
       if (!control.checkpoint.empty() && control.checkpoint_every > 0 && step % control.checkpoint_every == 0)
@@ -122,8 +126,12 @@ class TestRun {
   void sample(const RunControl& control) {
     recorder_->sample(sim_, rig_);
     state_.last_sample = sim_.step_count();
-    const double force = recorder_->normal_force().back();
-    if (!std::isfinite(force))
+    stop_if_failed();
+    if (control.on_sample) control.on_sample(sim_, rig_);
+  }
+
+  void stop_if_failed() const {
+    if (!std::isfinite(sim_.wall_group(rig_.plate).force.z()))
       throw TestStopped("test stopped: the plate force is not finite at t = " + std::to_string(sim_.time()) + " s");
     const Escape e = worst_escape(sim_, rig_);
     if (e.distance > 0) {
@@ -132,7 +140,6 @@ class TestRun {
           << sim_.time() << " s";
       throw TestStopped(msg.str());
     }
-    if (control.on_sample) control.on_sample(sim_, rig_);
   }
 
   Progress progress(double elapsed, std::uint64_t steps_done) const {

@@ -38,7 +38,8 @@ TEST(DiagnosisStartFit, TheModulusIsFittedToTheRecordingsCompressionSlope) {
   const StartFit& f = *d.start_fit;
   EXPECT_DOUBLE_EQ(f.before, 150e9);
   EXPECT_DOUBLE_EQ(d.fitted.ballast.young, f.after);
-  EXPECT_NE(d.markdown().find(f.sentence()), std::string::npos);
+  EXPECT_EQ(d.lead().rfind(f.sentence(), 0), 0u) << "what diagnose prints opens with the fit";
+  EXPECT_NE(d.markdown().find(d.lead()), std::string::npos);
   EXPECT_DOUBLE_EQ(d.to_json().at("start_fit").at("after").get<double>(), f.after);
   EXPECT_GT(std::abs(f.simulated_before - f.measured), f.tolerance) << "the start must be off for the test to mean anything";
   // The slope was too soft, so the modulus goes up, inside its range, to the evaluated point whose

@@ -79,5 +79,25 @@ TEST(TestRig, ASphereThatLeavesTheBoxStopsTheRun) {
   }
 }
 
+// A shear test records only once it shears, but its consolidation is watched as well: before, a
+// sphere that left during consolidation went unnoticed while the servo waited for its load.
+TEST(TestRig, ASphereThatLeavesDuringConsolidationStopsTheShearTestAtOnce) {
+  const Study study = scenes::study(scenes::Scale::tiny);
+  RiggedTest t = scenes::rig(study, scenes::Scale::tiny, study.material("calcite"), "cdm");
+  t.sim.set_velocity(0, Vec3(0, 0, 1e4));
+  const TestPlan plan = shear_plan(study, 200.0);
+  const double start = t.sim.time(), dt = t.sim.time_step();
+  try {
+    run_test(std::move(t), plan, {});
+    ADD_FAILURE() << "the run went on without the sphere";
+  } catch (const TestStopped& e) {
+    const std::string what = e.what();
+    ASSERT_NE(what.find("left the box"), std::string::npos) << what;
+    // Found at the first sample interval, long before the consolidation's hold ends.
+    const double at = std::stod(what.substr(what.rfind("t = ") + 4));
+    EXPECT_LE(at - start, plan.sample_interval + 2 * dt) << what;
+  }
+}
+
 }  // namespace
 }  // namespace ballast::dem

@@ -58,7 +58,7 @@ std::string BenchmarkResult::markdown() const {
   for (const auto& c : cases) {
     md << "### " << c.planted.name << "\n\n" << c.score.summary << ".";
     if (c.summary) md << " The plant is " << c.summary->words() << ".";
-    md << "\n\n" << c.diagnosis.words << "\n";
+    md << "\n\n" << c.diagnosis.lead() << "\n";
   }
   return md.str();
 }

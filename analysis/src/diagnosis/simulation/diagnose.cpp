@@ -424,12 +424,13 @@ nlohmann::json Diagnosis::to_json() const {
   return j;
 }
 
+std::string Diagnosis::lead() const { return (start_fit ? start_fit->sentence() + "\n\n" : std::string()) + words; }
+
 std::string Diagnosis::markdown() const {
   std::ostringstream md;
   md << std::setprecision(3);
   md << "## Discrepancy diagnosis\n\n";
-  if (start_fit) md << start_fit->sentence() << "\n\n";
-  md << words << "\n";
+  md << lead() << "\n";
   md << "| candidate | parameters | explains | criterion (null " << ranking.null_chi2 << ") |\n|---|---|---|---|\n";
   for (const Candidate& c : ranking.candidates)
     md << "| " << c.mechanism << (c.refitted ? " (refitted)" : "") << " | " << c.parameters << " | "

@@ -120,6 +120,7 @@ struct Diagnosis {
   int simulations = 0, cache_hits = 0;
 
   nlohmann::json to_json() const;
+  std::string lead() const;      // the start fit's sentence, if any, then `words`: what a reader sees first
   std::string markdown() const;  // a report section
 };
 

@@ -7,7 +7,8 @@
 // the same steps, samples and checkpoints as one that never stopped, and (the engine's snapshots
 // being bit for bit) ends with the same recording.
 // A sphere centre found outside the box at a sample, or a plate force that is not finite, stops the
-// run with TestStopped naming it.
+// run with TestStopped naming it; a shear test's consolidation, which records nothing, is checked at
+// the same interval.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

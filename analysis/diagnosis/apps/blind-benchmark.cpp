@@ -7,6 +7,7 @@
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
 #include "ballast/atomic_file.h"
+#include "noise_options.h"
 #include "refit_options.h"
 #include "study_options.h"
 
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--tests", tests, "compression | all (compression and shear at every normal load)")->capture_default_str();
   app.add_option("--seeds", seeds, "specimen seeds of the diagnosis's simulations")->capture_default_str();
   app.add_option("--plant-seeds", plant_seeds, "specimen seeds of the concealed recordings")->capture_default_str();
+  ConcealmentNoise noise;
+  add_noise_options(app, noise);
   app.add_option("--work", work, "output folder (per case: recordings, truth.json, diagnosis.json)")->capture_default_str();
   app.add_option("--report", report, "Markdown section to write (for make-report --section)");
   DiagnosisSettings diagnosis;
@@ -52,6 +55,7 @@ int main(int argc, char** argv) {
     s.diagnosis.steps = spec.value("steps", nlohmann::json::object());
     if (spec.contains("mechanisms")) s.diagnosis.mechanisms = spec.at("mechanisms").get<std::vector<std::string>>();
     s.diagnosis.seeds = seeds;
+    s.noise = noise;
     s.noise.seeds = plant_seeds;
     s.tests.push_back({TestKind::compression, 0, 0});
     if (tests == "all")

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
+#include "noise_options.h"
 #include "study_options.h"
 
 using namespace ballast;
@@ -25,11 +26,7 @@ int main(int argc, char** argv) {
   app.add_option("--parameters", params, "its parameters as JSON, e.g. '{\"creep_time\": \"0.5 s\"}'")->capture_default_str();
   app.add_option("--tests", tests, "compression | all")->capture_default_str();
   app.add_option("--seeds", seeds, "specimen seeds (repeat scatter)")->capture_default_str();
-  app.add_option("--force-noise", noise.force_noise, "sd of force noise, fraction of the top level")->capture_default_str();
-  app.add_option("--path-noise", noise.path_noise, "sd of path noise [m]")->capture_default_str();
-  app.add_option("--level-jitter", noise.level_jitter, "sd of the manual levels, fraction")->capture_default_str();
-  app.add_option("--hold-jitter", noise.hold_jitter, "holds vary uniformly by this fraction")->capture_default_str();
-  app.add_option("--noise-seed", noise.noise_seed, "seed of noise and jitter")->capture_default_str();
+  add_noise_options(app, noise);
   app.add_option("--cache", cache, "simulation cache folder");
   app.add_option("--out", out, "folder for the recordings and index.json")->required();
   app.add_option("--truth", truth, "file for the hidden truth (keep it away from the diagnosis)")->required();

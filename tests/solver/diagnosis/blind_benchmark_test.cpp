@@ -6,7 +6,10 @@
 // the repeat scatter comes only from the operator's jitter and the sensor noise. The full benchmark
 // (analysis/diagnosis/README.md) uses specimens of their own. Expected: the planted mechanism ranked first, its main
 // parameter within 25 %, Eq. 1 reduced by half; no finding in the null case. The numbers planted are
-// in analysis/diagnosis/blind-cases-tiny.json.
+// in analysis/diagnosis/blind-cases-tiny.json. This is one draw of the jitter and the noise (seed 7):
+// over draws 7-11 (blind-benchmark --noise-seed) the null and frame compliance cases passed every
+// time and creep three times in five, its creep time refitted 42-50 % off in the other two
+// (measured-tiny-benchmark.md, "Draws"); a change that moves the draw can fail here for that alone.
 #include <chrono>
 #include <cstdio>
 #include <unistd.h>

@@ -39,6 +39,9 @@ TEST(DiagnosisBlind, ReducedBenchmark) {
   const BenchmarkResult r = blind_benchmark(study, s);
   std::printf("%s", r.markdown().c_str());
   ASSERT_EQ(r.cases.size(), 3u);
+  // The draw is part of the result: another noise seed is another benchmark.
+  EXPECT_NE(r.markdown().find("specimens of seeds 1 2; noise seed 7:"), std::string::npos);
+  EXPECT_EQ(r.to_json().at("noise").at("noise_seed").get<std::uint64_t>(), 7u);
   for (const auto& c : r.cases) {
     EXPECT_TRUE(c.score.pass) << c.planted.name << ": " << c.score.summary;
     // Compression only: B is the one summary metric, compared for the planted cases alone.

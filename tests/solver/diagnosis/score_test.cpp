@@ -87,7 +87,7 @@ TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherTheFindingHeldOnHeldOutSeeds) {
   BenchmarkCaseResult none = held;
   none.planted.name = "none";
   none.diagnosis.held_out.reset();
-  const std::string md = BenchmarkResult{{held, refuted, none}}.markdown();
+  const std::string md = BenchmarkResult{{held, refuted, none}, {}}.markdown();
   EXPECT_NE(md.find("| held | frame_compliance | - | frame_compliance | yes | confirmed |"), std::string::npos) << md;
   EXPECT_NE(md.find("| refuted | frame_compliance | - | frame_compliance | no | refuted |"), std::string::npos) << md;
   EXPECT_NE(md.find("| none | frame_compliance | - | frame_compliance | yes | - |"), std::string::npos) << md;
@@ -99,11 +99,12 @@ TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherThePlantWasHiddenFromTheSummary
   BenchmarkCaseResult visible = hidden;
   visible.planted.name = "visible";
   visible.summary = SummaryCheck{{{"B", 5e5, 1e5, 4e5, "kN/mm", 1e-6}}};
-  const std::string md = BenchmarkResult{{hidden, visible}}.markdown();
+  const std::string md = BenchmarkResult{{hidden, visible}, {}}.markdown();
   EXPECT_NE(md.find("| hidden | frame_compliance | yes |"), std::string::npos) << md;
   EXPECT_NE(md.find("| visible | frame_compliance | **no** |"), std::string::npos) << md;
   EXPECT_NE(md.find("The plant is visible to the summary checks: B 0.5 kN/mm outside 0.1-0.4."), std::string::npos) << md;
-  EXPECT_TRUE(BenchmarkResult{{hidden}}.to_json().at("cases").at(0).at("summary_check").at("hidden").get<bool>());
+  const BenchmarkResult one{{hidden}, {}};
+  EXPECT_TRUE(one.to_json().at("cases").at(0).at("summary_check").at("hidden").get<bool>());
 }
 
 }  // namespace

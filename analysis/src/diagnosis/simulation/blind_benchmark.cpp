@@ -35,6 +35,11 @@ std::string BenchmarkResult::markdown() const {
         "held out or the refit's seeds gave no finding).\n\n"
      << "Hidden: whether the planted recordings' B, psi and phi lie inside the range of the same programme's "
         "repeats without the mechanism (the paper's summary checks, item 6 of issue 11).\n\n"
+     << "Concealed recordings: specimens of seeds";
+  for (std::uint64_t seed : noise.seeds) md << " " << seed;
+  md << "; noise seed " << noise.noise_seed << ": force noise " << 100 * noise.force_noise
+     << " % of the top level, path noise " << noise.path_noise * 1e6 << " um (standard deviations), levels by "
+     << 100 * noise.level_jitter << " % (standard deviation), holds by up to +-" << 100 * noise.hold_jitter << " %.\n\n"
      << "| case | planted | hidden | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
@@ -64,7 +69,15 @@ std::string BenchmarkResult::markdown() const {
 }
 
 nlohmann::json BenchmarkResult::to_json() const {
-  nlohmann::json j = {{"all_pass", all_pass()}, {"cases", nlohmann::json::array()}};
+  nlohmann::json j = {{"all_pass", all_pass()},
+                      {"noise",
+                       {{"seeds", noise.seeds},
+                        {"noise_seed", noise.noise_seed},
+                        {"force_noise", noise.force_noise},
+                        {"path_noise", noise.path_noise},
+                        {"level_jitter", noise.level_jitter},
+                        {"hold_jitter", noise.hold_jitter}}},
+                      {"cases", nlohmann::json::array()}};
   for (const auto& c : cases)
     j["cases"].push_back({{"case", c.planted.name},
                           {"planted", c.planted.mechanism},
@@ -96,6 +109,7 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
   }
   for (const std::string& name : settings.diagnosis.mechanisms) dem::find_mechanism(name);
   BenchmarkResult out;
+  out.noise = settings.noise;
   for (std::size_t k = 0; k < settings.cases.size(); ++k) {
     const ConcealedCase& c = settings.cases[k];
     std::cerr << "blind-benchmark: case " << k + 1 << " of " << settings.cases.size() << ", '" << c.name << "'\n";

@@ -37,6 +37,7 @@ struct BenchmarkCaseResult {
 
 struct BenchmarkResult {
   std::vector<BenchmarkCaseResult> cases;
+  ConcealmentNoise noise;  // the concealed recordings' draw: another noise seed is another benchmark
   bool all_pass() const;
   std::string markdown() const;
   nlohmann::json to_json() const;

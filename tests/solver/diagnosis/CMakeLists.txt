@@ -10,9 +10,9 @@ ballast_add_test(diagnosis_mechanisms_test SOURCES mechanisms_test.cpp creep_tes
 # The reduced blind benchmark, in the default suite as issue 11 asks: 26 DEM tests on the tiny box, about
 # two minutes on an idle 2-core machine, more under load.
 ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ballast_diagnosis_sim TIMEOUT 3600)
-# A parallel batch of forward runs against one run at a time, runs that stop and further refits, on
-# the tiny box: about a minute.
-ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp stopped_runs_test.cpp further_refits_test.cpp
+# A parallel batch of forward runs against one run at a time, concealed cases made side by side
+# against one at a time, runs that stop and further refits, on the tiny box: about a minute.
+ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp concealed_test.cpp stopped_runs_test.cpp further_refits_test.cpp
   held_out_refit_test.cpp partner_refit_test.cpp start_fit_test.cpp LIBS ballast_diagnosis_sim)
 # The blind benchmark's scorer on hand-made diagnoses, and its checks of the cases before any simulation.
 # And the programs' study options.

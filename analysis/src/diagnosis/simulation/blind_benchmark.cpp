@@ -1,5 +1,6 @@
 #include "ballast/analysis/diagnosis/blind_benchmark.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -7,8 +8,67 @@
 #include <sstream>
 
 #include "ballast/atomic_file.h"
+#include "on_threads.h"
 
 namespace ballast::analysis::diagnosis {
+namespace {
+
+// The model a case is planted on and diagnosed from.
+dem::ModelVariant base_of(const Study& study, const BenchmarkSettings& settings, const ConcealedCase& c) {
+  if (c.model.empty()) return settings.base;
+  try {
+    return model_variant(study, c.model);
+  } catch (const ConfigError& e) {
+    throw ConfigError("concealed case '" + c.name + "': " + e.what());
+  }
+}
+
+dem::ModelVariant planted_on(dem::ModelVariant base, const ConcealedCase& c) {
+  if (!c.mechanism.empty()) dem::apply_mechanisms(base, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
+  return base;
+}
+
+}  // namespace
+
+// Recordings whose plants run the same simulations (the frame's compliance is added after the run;
+// a planted case's twin is the null case of its model) are made by one generator in turn, so that
+// the later ones read the first one's runs instead of running them again beside it.
+void make_every_concealed(const Study& study, const BenchmarkSettings& settings) {
+  struct Concealment {
+    ConcealedCase c;
+    std::filesystem::path dir;  // recordings/ and truth.json
+  };
+  std::vector<std::string> simulated;  // per group: its specimens' model and the plant as the runs see it
+  std::vector<std::vector<Concealment>> groups;
+  std::vector<std::string> specimen_models;
+  const auto add = [&](const ConcealedCase& c, const std::filesystem::path& dir) {
+    const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;
+    dem::ModelVariant runs = planted_on(base_of(study, settings, c), c);
+    runs.frame_compliance = 0;
+    const std::string key = specimen_model + " " + runs.to_json().dump();
+    const auto at = std::find(simulated.begin(), simulated.end(), key);
+    const auto g = static_cast<std::size_t>(at - simulated.begin());
+    if (at == simulated.end()) {
+      simulated.push_back(key);
+      groups.emplace_back();
+      specimen_models.push_back(specimen_model);
+    }
+    groups[g].push_back({c, dir});
+  };
+  for (const ConcealedCase& c : settings.cases) {
+    add(c, settings.work / c.name);
+    if (!c.mechanism.empty())
+      add({c.name + " without its mechanism", "", nlohmann::json::object(), c.model}, settings.work / c.name / "unplanted");
+  }
+  std::cerr << "blind-benchmark: concealed recordings of " << settings.cases.size() << " cases, " << groups.size()
+            << " generators side by side\n";
+  on_threads(groups.size(), [&](std::size_t g) {
+    VariantRunner generator(study, specimen_models[g], settings.cache);
+    for (const Concealment& m : groups[g])
+      make_concealed(generator, base_of(study, settings, m.c), m.c, settings.noise, settings.tests, m.dir / "recordings",
+                     m.dir / "truth.json");
+  });
+}
 
 dem::ModelVariant model_variant(const Study& study, const std::string& model) {
   const auto found = study.models.find(model);
@@ -39,7 +99,8 @@ std::string BenchmarkResult::markdown() const {
   for (std::uint64_t seed : noise.seeds) md << " " << seed;
   md << "; noise seed " << noise.noise_seed << ": force noise " << 100 * noise.force_noise
      << " % of the top level, path noise " << noise.path_noise * 1e6 << " um (standard deviations), levels by "
-     << 100 * noise.level_jitter << " % (standard deviation), holds by up to +-" << 100 * noise.hold_jitter << " %.\n\n"
+     << 100 * noise.level_jitter << " % (standard deviation), holds by up to +-" << 100 * noise.hold_jitter
+     << " %. They took " << generation_seconds << " s, every case's made first; a case's wall time is its diagnosis's.\n\n"
      << "| case | planted | hidden | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
@@ -77,6 +138,7 @@ nlohmann::json BenchmarkResult::to_json() const {
                         {"path_noise", noise.path_noise},
                         {"level_jitter", noise.level_jitter},
                         {"hold_jitter", noise.hold_jitter}}},
+                      {"generation_seconds", generation_seconds},
                       {"cases", nlohmann::json::array()}};
   for (const auto& c : cases)
     j["cases"].push_back({{"case", c.planted.name},
@@ -94,41 +156,26 @@ nlohmann::json BenchmarkResult::to_json() const {
 BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& settings) {
   // Every case's plant and every candidate is checked before the first simulation, so that a typo in
   // the last case does not cost the runs of the others.
-  auto base_of = [&](const ConcealedCase& c) {
-    if (c.model.empty()) return settings.base;
-    try {
-      return model_variant(study, c.model);
-    } catch (const ConfigError& e) {
-      throw ConfigError("concealed case '" + c.name + "': " + e.what());
-    }
-  };
-  for (const ConcealedCase& c : settings.cases) {
-    dem::ModelVariant planted = base_of(c);
-    if (!c.mechanism.empty())
-      dem::apply_mechanisms(planted, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
-  }
+  for (const ConcealedCase& c : settings.cases) planted_on(base_of(study, settings, c), c);
   for (const std::string& name : settings.diagnosis.mechanisms) dem::find_mechanism(name);
   BenchmarkResult out;
   out.noise = settings.noise;
+  {
+    const auto started = std::chrono::steady_clock::now();
+    make_every_concealed(study, settings);
+    out.generation_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
   for (std::size_t k = 0; k < settings.cases.size(); ++k) {
     const ConcealedCase& c = settings.cases[k];
     std::cerr << "blind-benchmark: case " << k + 1 << " of " << settings.cases.size() << ", '" << c.name << "'\n";
     const auto started = std::chrono::steady_clock::now();
     const std::filesystem::path dir = settings.work / c.name;
     const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;
-    const dem::ModelVariant base = base_of(c);
+    const dem::ModelVariant base = base_of(study, settings, c);
     std::optional<SummaryCheck> summary;
-    {
-      VariantRunner generator(study, specimen_model, settings.cache);
-      make_concealed(generator, base, c, settings.noise, settings.tests, dir / "recordings", dir / "truth.json");
-      if (!c.mechanism.empty()) {
-        const ConcealedCase unplanted{c.name + " without its mechanism", "", nlohmann::json::object(), c.model};
-        make_concealed(generator, base, unplanted, settings.noise, settings.tests, dir / "unplanted" / "recordings",
-                       dir / "unplanted" / "truth.json");
-        summary = summary_check(read_recordings(dir / "recordings"), read_recordings(dir / "unplanted" / "recordings"),
-                                feature_settings(study));
-      }
-    }
+    if (!c.mechanism.empty())
+      summary = summary_check(read_recordings(dir / "recordings"), read_recordings(dir / "unplanted" / "recordings"),
+                              feature_settings(study));
     VariantRunner runner(study, specimen_model, settings.cache);
     const std::vector<Recording> recordings = read_recordings(dir / "recordings");
     const Diagnosis d = diagnose(runner, base, recordings, settings.diagnosis);
@@ -140,9 +187,7 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     // The floor: the true model on the diagnosis's seeds (the scorer knows the truth; the diagnosis did not).
     std::optional<CurveErrors> floor;
     if (!c.mechanism.empty()) {
-      dem::ModelVariant true_model = base;
-      dem::apply_mechanisms(true_model, {{c.mechanism, c.parameters}}, "concealed case '" + c.name + "'");
-      floor = curve_errors(recordings, runner.run_all(true_model, settings.tests, settings.diagnosis.seeds));
+      floor = curve_errors(recordings, runner.run_all(planted_on(base, c), settings.tests, settings.diagnosis.seeds));
     }
     BenchmarkCaseResult r{c, d, score(d, truth, floor), summary, floor, 0};
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

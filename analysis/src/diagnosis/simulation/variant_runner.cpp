@@ -5,15 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <fstream>
-#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <mutex>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "ballast/atomic_file.h"
 #include "ballast/dem/geometry/specimen_cloud.h"
@@ -23,41 +20,10 @@
 #include "ballast/dem/protocols/test_run.h"
 #include "ballast/dem/specimen/make_specimen.h"
 #include "ballast/version.h"
-
-#include <omp.h>
+#include "on_threads.h"
 
 namespace ballast::analysis::diagnosis {
 namespace {
-
-// body(m) for every m in [0, count), the items taken in turn by as many plain threads
-// as OpenMP would use (this one among them), each engine on one OpenMP thread of its own. Plain
-// threads, not an OpenMP loop: inside one, every parallel region of the engine opens a nested team,
-// and two quick-profile compression tests took 190 and 280 s side by side, against 40 and 51 s so.
-// (Those two runs were also wrong, which is how the neighbour search's reliance on getting the
-// threads it asked for was found: SolverDeterminism.ARunInsideAnotherParallelRegion...)
-// An exception is kept per item; the first is rethrown once every thread has ended.
-void on_threads(std::size_t count, const std::function<void(std::size_t)>& body) {
-  std::vector<std::exception_ptr> failed(count);
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    omp_set_num_threads(1);
-    for (std::size_t m; (m = next++) < count;) {
-      try {
-        body(m);
-      } catch (...) {
-        failed[m] = std::current_exception();
-      }
-    }
-  };
-  const int threads_before = omp_get_max_threads();
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < std::min(count, static_cast<std::size_t>(threads_before)); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  omp_set_num_threads(threads_before);
-  for (const std::exception_ptr& e : failed)
-    if (e) std::rethrow_exception(e);
-}
 
 // FNV-1a over the key's text: a file name, checked against the key stored inside the file.
 std::string hash_of(const std::string& text) {
@@ -132,8 +98,10 @@ const dem::Simulation& VariantRunner::specimen(std::uint64_t seed) {
 }
 
 void VariantRunner::make_specimens(const std::vector<std::uint64_t>& wanted) {
-  // The snapshots are read and written here, on this thread: the HDF5 library is not built to be
-  // called from two threads at once.
+  // The snapshots are read and written here, on the calling thread, as all of a runner's files are:
+  // its workers only simulate. Runners themselves may work side by side (the blind benchmark's
+  // generators), which the HDF5 library allows only where it is built thread-safe (checked where
+  // it is included: recording_hdf5.cpp, h5.cpp).
   std::vector<std::uint64_t> seeds;
   for (std::uint64_t seed : wanted) {
     if (specimens_.count(seed) || std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) continue;
@@ -241,7 +209,7 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<std::vector<Jo
   std::vector<std::optional<std::string>> stopped(misses.size());
   std::vector<char> ran(misses.size(), 0);
   struct Abandoned {};
-  std::mutex progress;
+  static std::mutex progress;  // one per process: runners side by side print to one stream
   const auto run_one = [&](std::size_t m) {
     const std::size_t k = misses[m];
     std::atomic<bool>& abandon = abandoned[batch_of[k]];

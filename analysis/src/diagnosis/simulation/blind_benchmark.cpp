@@ -100,7 +100,8 @@ std::string BenchmarkResult::markdown() const {
   md << "; noise seed " << noise.noise_seed << ": force noise " << 100 * noise.force_noise
      << " % of the top level, path noise " << noise.path_noise * 1e6 << " um (standard deviations), levels by "
      << 100 * noise.level_jitter << " % (standard deviation), holds by up to +-" << 100 * noise.hold_jitter
-     << " %. They took " << generation_seconds << " s, every case's made first; a case's wall time is its diagnosis's.\n\n"
+     << " %. Every case's were made first, side by side, in " << generation_seconds
+     << " s; a case's wall time is that of its diagnosis and floor.\n\n"
      << "| case | planted | hidden | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
@@ -165,9 +166,20 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     make_every_concealed(study, settings);
     out.generation_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
+  const auto minutes_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count() / 60;
+  };
+  const auto cases_started = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < settings.cases.size(); ++k) {
     const ConcealedCase& c = settings.cases[k];
-    std::cerr << "blind-benchmark: case " << k + 1 << " of " << settings.cases.size() << ", '" << c.name << "'\n";
+    std::cerr << "blind-benchmark: case " << k + 1 << " of " << settings.cases.size() << ", '" << c.name << "'"
+              << std::fixed << std::setprecision(1) << " (" << out.generation_seconds / 60 + minutes_since(cases_started)
+              << " min so far";
+    // The cases differ several times over in cost (the null case refits most), so this is rough.
+    if (k > 0)
+      std::cerr << "; about " << minutes_since(cases_started) / static_cast<double>(k) * static_cast<double>(settings.cases.size() - k)
+                << " min more at the pace of the cases so far";
+    std::cerr << ")\n" << std::defaultfloat;
     const auto started = std::chrono::steady_clock::now();
     const std::filesystem::path dir = settings.work / c.name;
     const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;

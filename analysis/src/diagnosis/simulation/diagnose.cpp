@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -14,6 +15,10 @@
 
 namespace ballast::analysis::diagnosis {
 namespace {
+
+// What the diagnosis is at, for someone watching a run of many minutes: the runner prints only a
+// line per simulation.
+void stage(const std::string& what) { std::cerr << "diagnose: " << what << "\n"; }
 
 // The tests the recordings hold: compression, and shear at each normal load.
 std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings) {
@@ -284,6 +289,8 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
     sensitivity.push_back(VariantRunner::jobs_of(on, tests, settings.seeds));
     steps.emplace_back(m, std::move(on));
   }
+  stage("the model as it stands and " + std::to_string(steps.size()) + " candidates at their steps, " +
+        std::to_string(tests.size() * settings.seeds.size()) + " simulations each");
   runner.prefetch(sensitivity);
   const std::vector<Recording> base_runs = runner.run_all(base, tests, settings.seeds);
   const FeatureTable base_features = feature_table(base_runs, features);
@@ -309,8 +316,11 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
   }
   d.ranking = rank(d.residuals, signatures, settings.rank);
 
-  const bool mismatch = std::any_of(d.residuals.begin(), d.residuals.end(),
-                                    [&](const Residual& r) { return std::abs(r.t) > settings.rank.t_threshold; });
+  const auto outside = std::count_if(d.residuals.begin(), d.residuals.end(),
+                                     [&](const Residual& r) { return std::abs(r.t) > settings.rank.t_threshold; });
+  stage(std::to_string(outside) + " of " + std::to_string(d.residuals.size()) + " features outside the scatter" +
+        (d.ranking.candidates.empty() ? "" : "; ranked first: " + d.ranking.candidates.front().mechanism));
+  const bool mismatch = outside > 0;
   if (mismatch && settings.refit_enabled) {
     // The best-ranked candidate not yet refitted is refitted while fewer than refit_candidates
     // have been, and after that while it leads: the finding is always a refitted candidate. Then
@@ -338,6 +348,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
       }
       const auto k = static_cast<std::size_t>(next - cs.begin());
       const std::string name = next->mechanism;
+      stage("refit " + std::to_string(refits.size() + 1) + ": " + name + ", ranked " + std::to_string(k + 1));
       auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, d.residuals,
                                    tests, features, settings);
       if (!refit) {
@@ -352,6 +363,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
     if (d.ranking.finding && !settings.held_out_seeds.empty()) {
       // Held-out seeds cost a simulation of the base and of each refitted variant: a fraction of
       // one refit's dozen evaluations.
+      stage("the model and its " + std::to_string(refits.size()) + " refits on the held-out seeds");
       d.held_out = held_out_of(runner, base, refits, measured, tests, features, settings, held_out_before);
       if (d.held_out->confirmed) {
         put_first(d.ranking, d.held_out->candidates.front().mechanism);
@@ -366,6 +378,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
       d.refit = r;
       d.fitted = fitted;
       if (settings.refit_partners) {
+        stage(r.mechanism + "'s partners");
         if (auto joint = refit_partners(runner, base, dem::find_mechanism(r.mechanism), r.values, r.chi2_after,
                                         d.residuals, tests, settings.seeds, features, settings.partners)) {
           if (joint->refit.kept && d.held_out)

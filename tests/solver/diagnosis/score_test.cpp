@@ -57,6 +57,26 @@ TEST(DiagnosisScore, NothingAboveTheFloorIsNoPass) {
   EXPECT_FALSE(s.pass);
 }
 
+// The whole catalogue's creep case (twelfth sitting, rounded): the compression path falls from 0.107
+// to 0.049 against the true model's 0.061, while a shear curve's chaos leaves the true model at
+// 0.806 against the unchanged model's 0.257. Summed, the floor (0.867) lies above the start (0.364),
+// and the reduction of the total could not tell a right refit from a wrong one.
+TEST(DiagnosisScore, ACurveTheTrueModelFitsWorseHasNothingToReduce) {
+  Diagnosis d = found_compliance();
+  d.errors_before = errors(0.107, 0.257);
+  d.errors_after = errors(0.049, 0.724);
+  const Score right = score(d, kTruth, errors(0.061, 0.806));
+  ASSERT_TRUE(right.reducible_reduction.has_value());
+  EXPECT_NEAR(*right.reducible_reduction, 1.0, 1e-12) << "no curve above the true model's";
+  EXPECT_TRUE(right.pass);
+  // Where the refit leaves more than the true model on the shear curve, that counts against it:
+  // 0.9 - 0.806 left against the compression path's 0.046 reducible.
+  d.errors_after = errors(0.049, 0.9);
+  const Score worse = score(d, kTruth, errors(0.061, 0.806));
+  EXPECT_NEAR(*worse.reducible_reduction, 1 - (0.9 - 0.806) / (0.107 - 0.061), 1e-12);
+  EXPECT_FALSE(worse.pass);
+}
+
 TEST(DiagnosisScore, TheMainParameterIsTheJointRefitsWhereItsPartnersWereKept) {
   Diagnosis d = found_compliance();
   PartnerRefit p;

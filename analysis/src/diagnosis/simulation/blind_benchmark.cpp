@@ -90,7 +90,9 @@ std::string BenchmarkResult::markdown() const {
   md << std::setprecision(3);
   md << "## Blind benchmark of the discrepancy diagnosis\n\n"
      << "Eq. 1 reduction: of the total (all curves); above the floor: of the part above the Eq. 1 error the true "
-        "model leaves against the same recordings (their noise and jitter), which decides the pass.\n\n"
+        "model leaves against the same recordings (their noise, jitter and chaos), curve by curve, which decides the "
+        "pass: on each curve, what the unchanged model leaves above the true model's error is reducible, and what the "
+        "refit still leaves above it, on any curve, counts against it.\n\n"
      << "Held out: whether the refit's finding held on specimens the refit did not see (- where none were "
         "held out or the refit's seeds gave no finding).\n\n"
      << "Hidden: whether the planted recordings' B, psi and phi lie inside the range of the same programme's "

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -49,6 +50,15 @@ void write_json(const std::filesystem::path& path, const nlohmann::json& j) {
     out << j.dump(2) << "\n";
     if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
   });
+}
+
+// Each curve's Eq. 1 error by a name, to compare errors of the same tests curve by curve.
+std::map<std::string, double> by_curve(const CurveErrors& e) {
+  std::map<std::string, double> out;
+  if (e.compression_path) out["compression path"] = *e.compression_path;
+  for (const auto& [load, v] : e.dilation) out["dilation " + std::to_string(load)] = v;
+  for (const auto& [load, v] : e.shear_force) out["shear force " + std::to_string(load)] = v;
+  return out;
 }
 
 }  // namespace
@@ -155,8 +165,23 @@ Score score(const Diagnosis& d, const nlohmann::json& truth, const std::optional
   }
   if (d.errors_after && d.errors_before.total() > 0)
     s.error_reduction = 1.0 - d.errors_after->total() / d.errors_before.total();
-  if (d.errors_after && floor && d.errors_before.total() > floor->total())
-    s.reducible_reduction = 1.0 - (d.errors_after->total() - floor->total()) / (d.errors_before.total() - floor->total());
+  if (d.errors_after && floor) {
+    // Curve by curve: a curve the true model fits worse than the unchanged one has nothing to reduce
+    // (on the tiny box the shear curves' chaos does that: creep's were 2.34 before and 2.51 for
+    // the truth), and in a sum over curves it would cancel what the others have; wherever the refit
+    // leaves more than the true model, that counts against it.
+    const std::map<std::string, double> before = by_curve(d.errors_before), after = by_curve(*d.errors_after),
+                                        truth_left = by_curve(*floor);
+    double reducible = 0, left = 0;
+    for (const auto& [curve, b] : before) {
+      const auto f = truth_left.find(curve);
+      const auto a = after.find(curve);
+      if (f == truth_left.end() || a == after.end()) continue;
+      reducible += std::max(b - f->second, 0.0);
+      left += std::max(a->second - f->second, 0.0);
+    }
+    if (reducible > 0) s.reducible_reduction = 1.0 - left / reducible;
+  }
   const std::optional<double>& judged = floor ? s.reducible_reduction : s.error_reduction;
   s.pass = s.ranked_first && s.parameter_error && *s.parameter_error <= 0.25 && judged && *judged >= 0.5;
   const std::string leader = d.ranking.candidates.empty() ? std::string("none") : d.ranking.candidates.front().mechanism;
@@ -169,7 +194,8 @@ Score score(const Diagnosis& d, const nlohmann::json& truth, const std::optional
     why << "not ranked first (" << leader << ")";
   if (s.parameter_error) why << ", main parameter off by " << 100 * *s.parameter_error << " %";
   if (s.error_reduction) why << ", Eq. 1 error reduced by " << 100 * *s.error_reduction << " %";
-  if (s.reducible_reduction) why << " (" << 100 * *s.reducible_reduction << " % of its part above the true model's)";
+  if (s.reducible_reduction)
+    why << " (" << 100 * *s.reducible_reduction << " % of its part above the true model's, curve by curve)";
   s.summary = why.str();
   return s;
 }

@@ -47,8 +47,9 @@ struct Score {
   bool ranked_first = false;                 // planted mechanism first and a finding (null: no finding)
   std::optional<double> parameter_error;     // |fitted - true| / true of the main parameter
   std::optional<double> error_reduction;     // 1 - Eq. 1 total after / before
-  // The same above the floor (the Eq. 1 total the true model leaves against the recordings: sensor
-  // noise and the operator's jitter, which no model removes): 1 - (after - floor) / (before - floor).
+  // The same above the floor (the Eq. 1 errors the true model leaves against the recordings: sensor
+  // noise, the operator's jitter and the specimens' chaos, which no model removes), curve by curve:
+  // 1 - sum max(after - floor, 0) / sum max(before - floor, 0), none where nothing is above it.
   std::optional<double> reducible_reduction;
   // First, within 25 %, and the Eq. 1 error reduced by half: of the reducible part where a floor is
   // known, else of the total. Null case: no finding.

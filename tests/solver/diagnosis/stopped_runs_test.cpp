@@ -159,7 +159,11 @@ TEST(DiagnosisStoppedRuns, CandidatesWhoseRunsStopAreReportedAndLeftOutOfTheRank
   const FailedCandidate* always = failure_of(d, "always_collapses");
   ASSERT_NE(always, nullptr);
   EXPECT_EQ(always->stage, "sensitivity");
-  EXPECT_NE(always->error.find("seed 1: test stopped"), std::string::npos) << always->error;
+  // Both of its runs collapse, side by side; the first to stop abandons the other, so which seed the
+  // message names is a matter of timing (seed 2 in a clean-clone run of the suite at -j2).
+  EXPECT_TRUE(always->error.find("seed 1: test stopped") != std::string::npos ||
+              always->error.find("seed 2: test stopped") != std::string::npos)
+      << always->error;
   const FailedCandidate* only_at_step = failure_of(d, "runs_only_at_its_step");
   ASSERT_NE(only_at_step, nullptr);
   EXPECT_EQ(only_at_step->stage, "refit");

@@ -38,22 +38,21 @@ void make_every_concealed(const Study& study, const BenchmarkSettings& settings)
     ConcealedCase c;
     std::filesystem::path dir;  // recordings/ and truth.json
   };
-  std::vector<std::string> simulated;  // per group: its specimens' model and the plant as the runs see it
-  std::vector<std::vector<Concealment>> groups;
-  std::vector<std::string> specimen_models;
+  struct Group {
+    std::string specimen_model;
+    std::string runs;  // the plant as the runs see it
+    std::vector<Concealment> members;
+  };
+  std::vector<Group> groups;
   const auto add = [&](const ConcealedCase& c, const std::filesystem::path& dir) {
     const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;
-    dem::ModelVariant runs = planted_on(base_of(study, settings, c), c);
-    runs.frame_compliance = 0;
-    const std::string key = specimen_model + " " + runs.to_json().dump();
-    const auto at = std::find(simulated.begin(), simulated.end(), key);
-    const auto g = static_cast<std::size_t>(at - simulated.begin());
-    if (at == simulated.end()) {
-      simulated.push_back(key);
-      groups.emplace_back();
-      specimen_models.push_back(specimen_model);
-    }
-    groups[g].push_back({c, dir});
+    dem::ModelVariant variant = planted_on(base_of(study, settings, c), c);
+    variant.frame_compliance = 0;
+    const std::string runs = variant.to_json().dump();
+    auto at = std::find_if(groups.begin(), groups.end(),
+                           [&](const Group& g) { return g.specimen_model == specimen_model && g.runs == runs; });
+    if (at == groups.end()) at = groups.insert(groups.end(), Group{specimen_model, runs, {}});
+    at->members.push_back({c, dir});
   };
   for (const ConcealedCase& c : settings.cases) {
     add(c, settings.work / c.name);
@@ -63,8 +62,8 @@ void make_every_concealed(const Study& study, const BenchmarkSettings& settings)
   std::cerr << "blind-benchmark: concealed recordings of " << settings.cases.size() << " cases, " << groups.size()
             << " generators side by side\n";
   on_threads(groups.size(), [&](std::size_t g) {
-    VariantRunner generator(study, specimen_models[g], settings.cache);
-    for (const Concealment& m : groups[g])
+    VariantRunner generator(study, groups[g].specimen_model, settings.cache);
+    for (const Concealment& m : groups[g].members)
       make_concealed(generator, base_of(study, settings, m.c), m.c, settings.noise, settings.tests, m.dir / "recordings",
                      m.dir / "truth.json");
   });

@@ -37,6 +37,12 @@ int main(int argc, char** argv) {
   app.add_option("--report", report, "Markdown section to write (for make-report --section)");
   DiagnosisSettings diagnosis;
   add_refit_options(app, diagnosis);
+  bool plants_only = false;
+  app.add_flag("--plants-only", plants_only,
+               "make the concealed recordings and judge each plant without a diagnosis: hidden from B, psi and phi, "
+               "and detectable (its true model beats the unchanged one by the ranking's evidence on --seeds and "
+               "--held-out-seeds); for choosing a case's magnitude. Writes <work>/plants.json; exit 2 where a plant "
+               "is not both");
   CLI11_PARSE(app, argc, argv);
   try {
     const Study study = study_options.load();
@@ -62,14 +68,22 @@ int main(int argc, char** argv) {
       for (double load : study.shear.normal_loads) s.tests.push_back({TestKind::shear, load, 0});
     else if (tests != "compression")
       throw ConfigError("--tests: expected compression or all, got '" + tests + "'");
+    const auto publish = [&](const auto& r, const char* json_name) {
+      const std::string md = r.markdown();
+      std::fputs(md.c_str(), stdout);
+      write_atomically(std::filesystem::path(work) / json_name, [&](const std::filesystem::path& tmp) {
+        std::ofstream(tmp) << r.to_json().dump(2) << "\n";
+      });
+      if (!report.empty())
+        write_atomically(report, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << md; });
+    };
+    if (plants_only) {
+      const PlantsResult r = judge_plants(study, s);
+      publish(r, "plants.json");
+      return r.all_fit() ? 0 : 2;
+    }
     const BenchmarkResult r = blind_benchmark(study, s);
-    const std::string md = r.markdown();
-    std::fputs(md.c_str(), stdout);
-    write_atomically(std::filesystem::path(work) / "benchmark.json", [&](const std::filesystem::path& tmp) {
-      std::ofstream(tmp) << r.to_json().dump(2) << "\n";
-    });
-    if (!report.empty())
-      write_atomically(report, [&](const std::filesystem::path& tmp) { std::ofstream(tmp) << md; });
+    publish(r, "benchmark.json");
     return r.all_pass() ? 0 : 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "blind-benchmark: error: %s\n", e.what());

@@ -14,9 +14,9 @@ ballast_add_test(diagnosis_blind_test SOURCES blind_benchmark_test.cpp LIBS ball
 # against one at a time, runs that stop and further refits, on the tiny box: about a minute.
 ballast_add_test(diagnosis_runner_test SOURCES variant_runner_test.cpp concealed_test.cpp stopped_runs_test.cpp further_refits_test.cpp
   held_out_refit_test.cpp partner_refit_test.cpp start_fit_test.cpp LIBS ballast_diagnosis_sim)
-# The blind benchmark's scorer on hand-made diagnoses, and its checks of the cases before any simulation.
+# The blind benchmark's scorer on hand-made diagnoses and residuals, and its checks of the cases before any simulation.
 # And the programs' study options.
-ballast_add_test(diagnosis_score_test SOURCES score_test.cpp blind_cases_test.cpp study_options_test.cpp
+ballast_add_test(diagnosis_score_test SOURCES score_test.cpp truth_check_test.cpp blind_cases_test.cpp study_options_test.cpp
   LIBS ballast_diagnosis_sim CLI11::CLI11)
 # The Hertz-Mindlin set refitted with contact yielding and its partners on recordings of the CDM set:
 # some 100 CDM runs on the tiny box, about four minutes.

@@ -108,9 +108,9 @@ TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherTheFindingHeldOnHeldOutSeeds) {
   none.planted.name = "none";
   none.diagnosis.held_out.reset();
   const std::string md = BenchmarkResult{{held, refuted, none}, {}}.markdown();
-  EXPECT_NE(md.find("| held | frame_compliance | - | frame_compliance | yes | confirmed |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| refuted | frame_compliance | - | frame_compliance | no | refuted |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| none | frame_compliance | - | frame_compliance | yes | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| held | frame_compliance | - | - | frame_compliance | yes | confirmed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| refuted | frame_compliance | - | - | frame_compliance | no | refuted |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| none | frame_compliance | - | - | frame_compliance | yes | - |"), std::string::npos) << md;
 }
 
 TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherThePlantWasHiddenFromTheSummaryChecks) {
@@ -125,6 +125,44 @@ TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherThePlantWasHiddenFromTheSummary
   EXPECT_NE(md.find("The plant is visible to the summary checks: B 0.5 kN/mm outside 0.1-0.4."), std::string::npos) << md;
   const BenchmarkResult one{{hidden}, {}};
   EXPECT_TRUE(one.to_json().at("cases").at(0).at("summary_check").at("hidden").get<bool>());
+}
+
+// The truth check of a case whose true model gains 19.9 on the first seeds and 3 on the held-out ones.
+TruthCheck truth_short_on_held_out() {
+  TruthCheck t;
+  t.refit_seeds = {{1, 2}, 3, 21, 0, 19.9, true};
+  t.held_out = TruthOnSeeds{{3, 4}, 3, 4.1, 0, 3.0, false};
+  return t;
+}
+
+TEST(DiagnosisScore, TheBenchmarkTableSaysWhetherTheTruthItselfWasDetectable) {
+  BenchmarkCaseResult below = found_case("below");
+  below.truth = truth_short_on_held_out();
+  BenchmarkCaseResult above = found_case("above");
+  above.truth = truth_short_on_held_out();
+  above.truth->held_out->beats_null = true;
+  const std::string md = BenchmarkResult{{below, above}, {}}.markdown();
+  EXPECT_NE(md.find("| below | frame_compliance | - | **no** | frame_compliance |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| above | frame_compliance | - | yes | frame_compliance |"), std::string::npos) << md;
+  const BenchmarkResult one{{below}, {}};
+  EXPECT_FALSE(one.to_json().at("cases").at(0).at("truth_check").at("detectable").get<bool>());
+}
+
+TEST(DiagnosisScore, APlantIsFitForTheBenchmarkOnlyWhereHiddenAndDetectable) {
+  const SummaryCheck inside{{{"B", 2.5e5, 1e5, 4e5, "kN/mm", 1e-6}}}, outside{{{"B", 5e5, 1e5, 4e5, "kN/mm", 1e-6}}};
+  TruthCheck detectable = truth_short_on_held_out();
+  detectable.held_out->beats_null = true;
+  const ConcealedCase c{"c", "frame_compliance", kTruth.at("parameters"), ""};
+  PlantsResult r{{{c, inside, detectable}}, {1, 2}, {3, 4}};
+  EXPECT_TRUE(r.all_fit());
+  r.cases.push_back({c, outside, detectable});
+  EXPECT_FALSE(r.all_fit()) << "visible to B";
+  r.cases.back() = {c, inside, truth_short_on_held_out()};
+  EXPECT_FALSE(r.all_fit()) << "the truth refuted on the held-out seeds";
+  const std::string md = r.markdown();
+  EXPECT_NE(md.find("| c | frame_compliance {\"compliance\":3e-07} | yes | 19.9 | 3 | no | **no** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("on seeds 1 2 and again on seeds 3 4"), std::string::npos) << md;
+  EXPECT_FALSE(r.to_json().at("all_fit").get<bool>());
 }
 
 }  // namespace

@@ -28,6 +28,20 @@ dem::ModelVariant planted_on(dem::ModelVariant base, const ConcealedCase& c) {
   return base;
 }
 
+std::string specimen_model_of(const BenchmarkSettings& settings, const ConcealedCase& c) {
+  return c.model.empty() ? settings.specimen_model : c.model;
+}
+
+// The scorer's look at a planted case's recordings: against its unplanted twin, and its truth.
+PlantJudgement judge_plant(const Study& study, const BenchmarkSettings& settings, const ConcealedCase& c,
+                           VariantRunner& runner, const std::vector<Recording>& recordings) {
+  const std::filesystem::path dir = settings.work / c.name;
+  const dem::ModelVariant base = base_of(study, settings, c);
+  return {c,
+          summary_check(recordings, read_recordings(dir / "unplanted" / "recordings"), feature_settings(study)),
+          check_truth(runner, base, planted_on(base, c), recordings, settings.diagnosis)};
+}
+
 }  // namespace
 
 // Recordings whose plants run the same simulations (the frame's compliance is added after the run;
@@ -45,7 +59,7 @@ void make_every_concealed(const Study& study, const BenchmarkSettings& settings)
   };
   std::vector<Group> groups;
   const auto add = [&](const ConcealedCase& c, const std::filesystem::path& dir) {
-    const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;
+    const std::string specimen_model = specimen_model_of(settings, c);
     dem::ModelVariant variant = planted_on(base_of(study, settings, c), c);
     variant.frame_compliance = 0;
     const std::string runs = variant.to_json().dump();
@@ -63,9 +77,14 @@ void make_every_concealed(const Study& study, const BenchmarkSettings& settings)
             << " generators side by side\n";
   on_threads(groups.size(), [&](std::size_t g) {
     VariantRunner generator(study, groups[g].specimen_model, settings.cache);
-    for (const Concealment& m : groups[g].members)
-      make_concealed(generator, base_of(study, settings, m.c), m.c, settings.noise, settings.tests, m.dir / "recordings",
-                     m.dir / "truth.json");
+    for (const Concealment& m : groups[g].members) {
+      try {
+        make_concealed(generator, base_of(study, settings, m.c), m.c, settings.noise, settings.tests,
+                       m.dir / "recordings", m.dir / "truth.json");
+      } catch (const SimulationFailed& e) {
+        throw SimulationFailed("concealed case '" + m.c.name + "': its recordings cannot be made: " + e.what());
+      }
+    }
   });
 }
 
@@ -102,13 +121,17 @@ std::string BenchmarkResult::markdown() const {
      << " % of the top level, path noise " << noise.path_noise * 1e6 << " um (standard deviations), levels by "
      << 100 * noise.level_jitter << " % (standard deviation), holds by up to +-" << 100 * noise.hold_jitter
      << " %. Every case's were made first, side by side, in " << generation_seconds
-     << " s; a case's wall time is that of its diagnosis and floor.\n\n"
-     << "| case | planted | hidden | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << " s; a case's wall time is that of its diagnosis, floor and truth check.\n\n"
+     << "Truth detectable: whether the planted variant itself beats the unchanged model by the ranking's evidence "
+        "on the refit's seeds and on the held-out ones, as a finding must (the scorer's check; where it does not, "
+        "the plant is below what the box and the seeds detect).\n\n"
+     << "| case | planted | hidden | truth detectable | diagnosis ranks first | finding | held out | main parameter error | Eq. 1 reduction | above the floor | pass | wall s |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cases) {
     md << "| " << c.planted.name << " | " << (c.planted.mechanism.empty() ? "nothing" : c.planted.mechanism)
        << (c.planted.model.empty() ? "" : " on " + c.planted.model) << " | "
        << (!c.summary || c.summary->metrics.empty() ? "-" : c.summary->hidden() ? "yes" : "**no**") << " | "
+       << (!c.truth ? "-" : c.truth->detectable() ? "yes" : "**no**") << " | "
        << (c.diagnosis.ranking.candidates.empty() ? "-" : c.diagnosis.ranking.candidates.front().mechanism) << " | "
        << (c.diagnosis.ranking.finding ? "yes" : "no") << " | "
        << (!c.diagnosis.held_out ? "-" : c.diagnosis.held_out->confirmed ? "confirmed" : "refuted") << " | ";
@@ -126,6 +149,7 @@ std::string BenchmarkResult::markdown() const {
   for (const auto& c : cases) {
     md << "### " << c.planted.name << "\n\n" << c.score.summary << ".";
     if (c.summary) md << " The plant is " << c.summary->words() << ".";
+    if (c.truth) md << " " << c.truth->words() << ".";
     md << "\n\n" << c.diagnosis.lead() << "\n";
   }
   return md.str();
@@ -150,6 +174,7 @@ nlohmann::json BenchmarkResult::to_json() const {
                           {"score", c.score.to_json()},
                           {"summary_check", c.summary ? c.summary->to_json() : nlohmann::json(nullptr)},
                           {"floor", c.floor ? c.floor->to_json() : nlohmann::json(nullptr)},
+                          {"truth_check", c.truth ? c.truth->to_json() : nlohmann::json(nullptr)},
                           {"diagnosis", c.diagnosis.to_json()},
                           {"wall_seconds", c.wall_seconds}});
   return j;
@@ -183,13 +208,8 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     std::cerr << ")\n" << std::defaultfloat;
     const auto started = std::chrono::steady_clock::now();
     const std::filesystem::path dir = settings.work / c.name;
-    const std::string specimen_model = c.model.empty() ? settings.specimen_model : c.model;
     const dem::ModelVariant base = base_of(study, settings, c);
-    std::optional<SummaryCheck> summary;
-    if (!c.mechanism.empty())
-      summary = summary_check(read_recordings(dir / "recordings"), read_recordings(dir / "unplanted" / "recordings"),
-                              feature_settings(study));
-    VariantRunner runner(study, specimen_model, settings.cache);
+    VariantRunner runner(study, specimen_model_of(settings, c), settings.cache);
     const std::vector<Recording> recordings = read_recordings(dir / "recordings");
     const Diagnosis d = diagnose(runner, base, recordings, settings.diagnosis);
     write_atomically(dir / "diagnosis.json", [&](const std::filesystem::path& tmp) {
@@ -199,14 +219,81 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     const nlohmann::json truth = nlohmann::json::parse(truth_in);
     // The floor: the true model on the diagnosis's seeds (the scorer knows the truth; the diagnosis did not).
     std::optional<CurveErrors> floor;
+    std::optional<SummaryCheck> summary;
+    std::optional<TruthCheck> truth_check;
     if (!c.mechanism.empty()) {
+      PlantJudgement plant = judge_plant(study, settings, c, runner, recordings);
+      summary = std::move(plant.summary);
+      truth_check = std::move(plant.truth);
       floor = curve_errors(recordings, runner.run_all(planted_on(base, c), settings.tests, settings.diagnosis.seeds));
     }
-    BenchmarkCaseResult r{c, d, score(d, truth, floor), summary, floor, 0};
+    BenchmarkCaseResult r{c, d, score(d, truth, floor), summary, floor, truth_check, 0};
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     out.cases.push_back(std::move(r));
   }
   return out;
+}
+
+PlantsResult judge_plants(const Study& study, const BenchmarkSettings& settings) {
+  make_every_concealed(study, settings);
+  PlantsResult out;
+  out.seeds = settings.diagnosis.seeds;
+  out.held_out_seeds = settings.diagnosis.held_out_seeds;
+  for (const ConcealedCase& c : settings.cases) {
+    if (c.mechanism.empty()) continue;
+    std::cerr << "blind-benchmark: judging the plant of '" << c.name << "'\n";
+    VariantRunner runner(study, specimen_model_of(settings, c), settings.cache);
+    out.cases.push_back(judge_plant(study, settings, c, runner, read_recordings(settings.work / c.name / "recordings")));
+  }
+  return out;
+}
+
+bool PlantsResult::all_fit() const {
+  return !cases.empty() && std::all_of(cases.begin(), cases.end(), [](const PlantJudgement& p) { return p.fit(); });
+}
+
+std::string PlantsResult::markdown() const {
+  std::ostringstream md;
+  md << std::setprecision(3);
+  const auto list = [&](const std::vector<std::uint64_t>& v) {
+    for (std::size_t k = 0; k < v.size(); ++k) md << (k ? " " : "") << v[k];
+  };
+  md << "## The plants judged, without a diagnosis\n\n"
+     << "Hidden: B, psi and phi of the planted recordings inside the range of its unplanted twin's. Detectable: "
+        "the true model beats the unchanged one by the ranking's evidence on seeds ";
+  list(seeds);
+  if (!held_out_seeds.empty()) {
+    md << " and again on seeds ";
+    list(held_out_seeds);
+  }
+  md << ". A case fit for the benchmark is both.\n\n"
+     << "| case | planted | hidden | gain on the first seeds | gain held out | detectable | fit |\n"
+     << "|---|---|---|---:|---:|---|---|\n";
+  for (const PlantJudgement& p : cases) {
+    md << "| " << p.planted.name << " | " << p.planted.mechanism << " " << p.planted.parameters.dump() << " | "
+       << (p.summary.hidden() ? "yes" : "no") << " | " << p.truth.refit_seeds.gain << " | ";
+    if (p.truth.held_out) md << p.truth.held_out->gain;
+    else md << "-";
+    md << " | " << (p.truth.detectable() ? "yes" : "no") << " | " << (p.fit() ? "yes" : "**no**") << " |\n";
+  }
+  md << "\n";
+  for (const PlantJudgement& p : cases)
+    md << "- " << p.planted.name << ": " << p.summary.words() << ". " << p.truth.words() << ".\n";
+  return md.str();
+}
+
+nlohmann::json PlantsResult::to_json() const {
+  nlohmann::json j = {{"all_fit", all_fit()}, {"seeds", seeds}, {"held_out_seeds", held_out_seeds},
+                      {"cases", nlohmann::json::array()}};
+  for (const PlantJudgement& p : cases)
+    j["cases"].push_back({{"case", p.planted.name},
+                          {"planted", p.planted.mechanism},
+                          {"model", p.planted.model},
+                          {"parameters", p.planted.parameters},
+                          {"summary_check", p.summary.to_json()},
+                          {"truth_check", p.truth.to_json()},
+                          {"fit", p.fit()}});
+  return j;
 }
 
 }  // namespace ballast::analysis::diagnosis

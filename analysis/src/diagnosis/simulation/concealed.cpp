@@ -101,7 +101,7 @@ void make_concealed(VariantRunner& runner, const dem::ModelVariant& base, const 
       programme.shear.consolidation_hold *= h;
       TestRequest t = nominal;
       t.seed = noise.seeds[k];
-      if (t.kind == TestKind::shear) t.normal_load *= level(rng);
+      if (t.kind == TestKind::shear) t.load_factor = level(rng);
       Recording r = runner.run(planted, t, programme);
       add_noise(r, channel::normal_force, noise.force_noise * top, rng);
       add_noise(r, channel::vertical_path, noise.path_noise, rng);

@@ -20,21 +20,6 @@ namespace {
 // line per simulation.
 void stage(const std::string& what) { std::cerr << "diagnose: " << what << "\n"; }
 
-// The tests the recordings hold: compression, and shear at each normal load.
-std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings) {
-  std::set<double> loads;
-  bool compression = false;
-  for (std::size_t k = 0; k < recordings.size(); ++k) {
-    const Recording& r = recordings[k];
-    if (r.meta.test_kind == TestKind::compression) compression = true;
-    else loads.insert(normal_load_of(r, "recording " + std::to_string(k + 1)));
-  }
-  std::vector<TestRequest> tests;
-  if (compression) tests.push_back({TestKind::compression, 0, 0});
-  for (double load : loads) tests.push_back({TestKind::shear, load, 0});
-  return tests;
-}
-
 std::vector<Recording> of_kind(const std::vector<Recording>& all, TestKind kind, double load) {
   std::vector<Recording> out;
   for (const Recording& r : all)
@@ -216,6 +201,21 @@ void put_first(Ranking& ranking, const std::string& mechanism) {
 }
 
 }  // namespace
+
+std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings) {
+  std::set<double> loads;
+  bool compression = false;
+  for (std::size_t k = 0; k < recordings.size(); ++k) {
+    const Recording& r = recordings[k];
+    if (r.meta.test_kind == TestKind::compression) compression = true;
+    else loads.insert(normal_load_of(r, "recording " + std::to_string(k + 1)));
+  }
+  std::vector<TestRequest> tests;
+  if (compression) tests.push_back({TestKind::compression, 0, 0});
+  for (double load : loads) tests.push_back({TestKind::shear, load, 0});
+  return tests;
+}
+
 
 double CurveErrors::total() const {
   double sum = compression_path.value_or(0.0);

@@ -179,7 +179,7 @@ std::vector<Recording> VariantRunner::run_batch(const std::vector<std::vector<Jo
     const Job& job = jobs[k];
     plans.push_back(job.request.kind == TestKind::compression
                         ? dem::compression_plan(*job.programme)
-                        : dem::shear_plan(*job.programme, job.request.normal_load));
+                        : dem::shear_plan(*job.programme, job.request.normal_load * job.request.load_factor));
     const dem::TestPlan& plan = plans.back();
     // The frame's deflection is added after the run (frame_deflection.h): variants that differ only
     // in it share one simulation.

@@ -11,6 +11,7 @@
 
 #include "ballast/analysis/diagnosis/concealed.h"
 #include "ballast/analysis/diagnosis/summary_check.h"
+#include "ballast/analysis/diagnosis/truth_check.h"
 
 namespace ballast::analysis::diagnosis {
 
@@ -33,7 +34,9 @@ struct BenchmarkCaseResult {
   std::optional<SummaryCheck> summary;
   // The true model's Eq. 1 errors against the recordings on the diagnosis's seeds (not for the null cases).
   std::optional<CurveErrors> floor;
-  double wall_seconds = 0;  // its diagnosis and floor, once the recordings are made
+  // Whether the true model itself would pass the diagnosis's gates (not for the null cases).
+  std::optional<TruthCheck> truth;
+  double wall_seconds = 0;  // its diagnosis, floor and truth check, once the recordings are made
 };
 
 struct BenchmarkResult {
@@ -46,6 +49,28 @@ struct BenchmarkResult {
 };
 
 BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& settings);
+
+// A planted case judged without a diagnosis: whether the paper's summary checks would see it, and
+// whether its own truth earns a finding (truth_check.h). A case worth benchmarking is both hidden
+// and detectable; this is how a case's magnitude is chosen.
+struct PlantJudgement {
+  ConcealedCase planted;
+  SummaryCheck summary;
+  TruthCheck truth;
+  bool fit() const { return summary.hidden() && truth.detectable(); }
+};
+
+struct PlantsResult {
+  std::vector<PlantJudgement> cases;
+  std::vector<std::uint64_t> seeds, held_out_seeds;  // where the truth was judged
+  bool all_fit() const;
+  std::string markdown() const;
+  nlohmann::json to_json() const;
+};
+
+// Every case's concealed recordings (as blind_benchmark makes them), then each planted case judged
+// on the diagnosis settings' seeds and held-out seeds; the null cases are left out.
+PlantsResult judge_plants(const Study& study, const BenchmarkSettings& settings);
 
 // Its first step: every case's concealed recordings (<work>/<case>/recordings and truth.json, and a
 // planted case's unplanted twin under <work>/<case>/unplanted), the cases' generators side by side,

@@ -78,6 +78,9 @@ struct DiagnosisSettings {
   std::string start_fit;
 };
 
+// The tests the recordings hold: compression, and shear at each normal load (seed 0).
+std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings);
+
 // The paper's Eq. 1 between the medians of recordings and simulations.
 struct CurveErrors {
   std::optional<double> compression_path;             // eps_rel(p_exp, p_sim)

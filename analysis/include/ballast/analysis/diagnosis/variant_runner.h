@@ -22,8 +22,11 @@ namespace ballast::analysis::diagnosis {
 
 struct TestRequest {
   TestKind kind = TestKind::compression;
-  double normal_load = 0;  // N, shear tests
+  double normal_load = 0;  // N, shear tests: the nominal load
   std::uint64_t seed = 1;  // the repeat: its specimen's seed is specimen_seed(*this)
+  // The load applied is normal_load times this: the concealed generator's operator misses the
+  // nominal load, but the specimen, built before the load is set, is that of the nominal one.
+  double load_factor = 1;
 };
 
 // The seed of the specimen a test runs on. In the laboratory every test is built afresh, so the
@@ -31,7 +34,7 @@ struct TestRequest {
 // the residuals' chi-square takes features of different tests as independent. With one specimen
 // for every load, a specimen that happened to jam across the shear plane raised phi at all three
 // loads at once (a false finding on the tiny box's null case, measured). A compression test runs on
-// the seed itself; a shear test on a mix of the seed and its normal load in newtons.
+// the seed itself; a shear test on a mix of the seed and its nominal normal load in newtons.
 std::uint64_t specimen_seed(const TestRequest& r);
 
 // A forward run stopped by the specimen's physics (a sphere left the box, the plate force is not

@@ -65,5 +65,27 @@ TEST(DiagnosisVariantRunner, EveryTestOfARepeatHasItsOwnSpecimen) {
   EXPECT_NE(specimen_seed(shear_10), specimen_seed(TestRequest{TestKind::shear, 10e3 + 1, 7}));
 }
 
+// The concealed generator's operator misses the nominal load (TestRequest::load_factor): the test
+// holds the missed load, on the specimen of the nominal one, so a plant and its unplanted twin
+// run on the same specimens. The servo holds the plate at its target (the rig's own tests), so the
+// median normal force while shearing follows the factor to within a percent.
+TEST(DiagnosisVariantRunner, AMissedLoadActsOnTheTestNotOnTheSpecimen) {
+  const Study study = tiny_study();
+  const dem::ModelVariant v = model_variant(study, "calcite_cdm");
+  VariantRunner runner(study, "calcite_cdm", "");
+  TestRequest nominal{TestKind::shear, study.shear.normal_loads.front(), 1}, missed = nominal;
+  missed.load_factor = 1.05;
+  const Recording a = runner.run(v, nominal), b = runner.run(v, missed);
+  EXPECT_EQ(a.meta.seed, b.meta.seed);
+  EXPECT_EQ(a.meta.normal_load, b.meta.normal_load) << "the recording names the nominal load";
+  const auto median_force = [](const Recording& r) {
+    std::vector<double> f = r.values(channel::normal_force);
+    f.erase(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(f.size() / 2));  // while shearing
+    std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(f.size() / 2), f.end());
+    return f[f.size() / 2];
+  };
+  EXPECT_NEAR(median_force(b) / median_force(a), 1.05, 0.01);
+}
+
 }  // namespace
 }  // namespace ballast::analysis::diagnosis

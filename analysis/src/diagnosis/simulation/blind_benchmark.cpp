@@ -32,6 +32,11 @@ std::string specimen_model_of(const BenchmarkSettings& settings, const Concealed
   return c.model.empty() ? settings.specimen_model : c.model;
 }
 
+// What a case planted, as the JSON outputs name it.
+nlohmann::json case_json(const ConcealedCase& c) {
+  return {{"case", c.name}, {"planted", c.mechanism}, {"model", c.model}, {"parameters", c.parameters}};
+}
+
 // The scorer's look at a planted case's recordings: against its unplanted twin, and its truth.
 PlantJudgement judge_plant(const Study& study, const BenchmarkSettings& settings, const ConcealedCase& c,
                            VariantRunner& runner, const std::vector<Recording>& recordings) {
@@ -166,17 +171,16 @@ nlohmann::json BenchmarkResult::to_json() const {
                         {"hold_jitter", noise.hold_jitter}}},
                       {"generation_seconds", generation_seconds},
                       {"cases", nlohmann::json::array()}};
-  for (const auto& c : cases)
-    j["cases"].push_back({{"case", c.planted.name},
-                          {"planted", c.planted.mechanism},
-                          {"model", c.planted.model},
-                          {"parameters", c.planted.parameters},
-                          {"score", c.score.to_json()},
-                          {"summary_check", c.summary ? c.summary->to_json() : nlohmann::json(nullptr)},
-                          {"floor", c.floor ? c.floor->to_json() : nlohmann::json(nullptr)},
-                          {"truth_check", c.truth ? c.truth->to_json() : nlohmann::json(nullptr)},
-                          {"diagnosis", c.diagnosis.to_json()},
-                          {"wall_seconds", c.wall_seconds}});
+  for (const auto& c : cases) {
+    nlohmann::json one = case_json(c.planted);
+    one.update({{"score", c.score.to_json()},
+                {"summary_check", c.summary ? c.summary->to_json() : nlohmann::json(nullptr)},
+                {"floor", c.floor ? c.floor->to_json() : nlohmann::json(nullptr)},
+                {"truth_check", c.truth ? c.truth->to_json() : nlohmann::json(nullptr)},
+                {"diagnosis", c.diagnosis.to_json()},
+                {"wall_seconds", c.wall_seconds}});
+    j["cases"].push_back(std::move(one));
+  }
   return j;
 }
 
@@ -285,14 +289,11 @@ std::string PlantsResult::markdown() const {
 nlohmann::json PlantsResult::to_json() const {
   nlohmann::json j = {{"all_fit", all_fit()}, {"seeds", seeds}, {"held_out_seeds", held_out_seeds},
                       {"cases", nlohmann::json::array()}};
-  for (const PlantJudgement& p : cases)
-    j["cases"].push_back({{"case", p.planted.name},
-                          {"planted", p.planted.mechanism},
-                          {"model", p.planted.model},
-                          {"parameters", p.planted.parameters},
-                          {"summary_check", p.summary.to_json()},
-                          {"truth_check", p.truth.to_json()},
-                          {"fit", p.fit()}});
+  for (const PlantJudgement& p : cases) {
+    nlohmann::json one = case_json(p.planted);
+    one.update({{"summary_check", p.summary.to_json()}, {"truth_check", p.truth.to_json()}, {"fit", p.fit()}});
+    j["cases"].push_back(std::move(one));
+  }
   return j;
 }
 

@@ -216,7 +216,6 @@ std::vector<TestRequest> tests_of(const std::vector<Recording>& recordings) {
   return tests;
 }
 
-
 double CurveErrors::total() const {
   double sum = compression_path.value_or(0.0);
   for (const auto& [load, e] : dilation) sum += e;

@@ -221,7 +221,6 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
     });
     std::ifstream truth_in(dir / "truth.json");
     const nlohmann::json truth = nlohmann::json::parse(truth_in);
-    // The floor: the true model on the diagnosis's seeds (the scorer knows the truth; the diagnosis did not).
     std::optional<CurveErrors> floor;
     std::optional<SummaryCheck> summary;
     std::optional<TruthCheck> truth_check;
@@ -229,6 +228,7 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
       PlantJudgement plant = judge_plant(study, settings, c, runner, recordings);
       summary = std::move(plant.summary);
       truth_check = std::move(plant.truth);
+      // The floor: the true model on the diagnosis's seeds (the scorer knows the truth; the diagnosis did not).
       floor = curve_errors(recordings, runner.run_all(planted_on(base, c), settings.tests, settings.diagnosis.seeds));
     }
     BenchmarkCaseResult r{c, d, score(d, truth, floor), summary, floor, truth_check, 0};

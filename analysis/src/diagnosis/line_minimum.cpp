@@ -38,6 +38,7 @@ Minimum line_minimum(const std::function<double(double)>& f, double x0, double s
   auto done = [&](const Point& best) {
     out.x = best.x;
     out.value = best.f;
+    out.samples.assign(seen.begin(), seen.end());
     return out;
   };
 

@@ -22,6 +22,11 @@ TEST(DiagnosisCreep, RadiusGrowsAtTheRateOfTheClosedForm) {
   // At a quarter of delta_e the Hertz pressure is half: the rate falls by 2^10.
   const double quarter = 4.0 / 3.0 * c.e_star * std::sqrt(r) * std::pow(h * r / 4, 1.5);
   EXPECT_NEAR(crept_radius(c, r, quarter, 1e-3, p), r * std::exp(1e-3 / 0.5 / 1024), 1e-12 * r);
+  // An exponent that is not a whole number: half the pressure, 2^-2.5 of the rate.
+  EXPECT_NEAR(crept_radius(c, r, quarter, 1e-3, CreepParams{0.5, 2.5}), r * std::exp(1e-3 / 0.5 / std::pow(2, 2.5)),
+              1e-12 * r);
+  // Far below the strength the growth is under a quarter of an ulp: the radius keeps its bits.
+  EXPECT_EQ(crept_radius(c, r, at_yield * 1e-12, 1e-3, p), r);
   PairConstants elastic = c;
   elastic.sigma_max = 0;  // a plain pair does not creep
   EXPECT_EQ(crept_radius(elastic, r, at_yield, 1, p), r);

@@ -56,13 +56,17 @@ nlohmann::json residuals_json(const std::vector<Residual>& rs) {
 nlohmann::json refit_json(const Refit& r) {
   nlohmann::json values;
   for (std::size_t k = 0; k < r.names.size(); ++k) values[r.names[k]] = r.values[k];
+  nlohmann::json samples = nlohmann::json::array();
+  for (const auto& [value, chi2] : r.samples)
+    samples.push_back({value, std::isfinite(chi2) ? nlohmann::json(chi2) : nlohmann::json(nullptr)});
   return {{"mechanism", r.mechanism},
           {"values", values},
           {"chi2_before", r.chi2_before},
           {"chi2_after", r.chi2_after},
           {"evaluations", r.evaluations},
           {"stopped_evaluations", r.stopped_evaluations},
-          {"converged", r.converged}};
+          {"converged", r.converged},
+          {"samples", samples}};
 }
 
 // The step a mechanism's signature is taken at: its typical values, or those of `steps`.
@@ -129,6 +133,7 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   r.evaluations = min.evaluations;
   r.stopped_evaluations = stopped;
   r.converged = min.converged;
+  for (const auto& [x, chi2] : min.samples) r.samples.emplace_back(variant_at(x).second[0], chi2);
   return std::pair{r, fitted};
 }
 
@@ -477,6 +482,10 @@ std::string Diagnosis::markdown() const {
     for (std::size_t k = 0; k < r.names.size(); ++k) md << " " << r.names[k] << " = " << r.values[k];
     md << " (SI); chi-square " << r.chi2_before << " -> " << r.chi2_after << " in " << r.evaluations << " evaluations";
     if (r.stopped_evaluations > 0) md << ", " << r.stopped_evaluations << " of them stopped (counted as worst)";
+    if (!r.samples.empty()) {
+      md << "; " << (r.names.empty() ? "value" : r.names.front()) << " (chi-square):";
+      for (const auto& [value, chi2] : r.samples) md << " " << value << " (" << chi2 << ")";
+    }
     md << ".\n";
   };
   if (refit) refit_line("Refit of", *refit);

@@ -97,6 +97,9 @@ struct Refit {
   int evaluations = 0;
   int stopped_evaluations = 0;  // of those, evaluations whose simulations stopped (counted as worst)
   bool converged = false;
+  // The main parameter's values evaluated (SI, increasing) and their chi-squares (infinite where
+  // the simulations stopped): the valley the refit saw.
+  std::vector<std::pair<double, double>> samples;
 };
 
 // A candidate left out of the ranking because its simulations stopped.

@@ -13,6 +13,7 @@
 // has narrowed to x_tolerance either side of the best, or after max_evaluations. An infinite or NaN
 // value (a simulation that stopped) counts as higher than any other.
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace ballast::analysis::diagnosis {
@@ -28,6 +29,9 @@ struct Minimum {
   double value = 0;
   int evaluations = 0;
   bool converged = false;  // by the tolerances, not by the budget
+  // Every point evaluated, in increasing x (a point clamped onto a bound once): where the search
+  // looked and what it found, so that a user can see the valley and the noise on its floor.
+  std::vector<std::pair<double, double>> samples;
 };
 
 // Minimum of f over [lo, hi] (the grid is clamped into it). Throws AnalysisError for a spacing

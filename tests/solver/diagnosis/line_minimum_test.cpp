@@ -1,4 +1,5 @@
 // The diagnosis's refit minimiser on functions whose minima are known in closed form.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,6 +28,15 @@ TEST(LineMinimum, FindsAParabolasVertexBeyondTheGridInAFewEvaluations) {
   EXPECT_LT(m.value, 1.0);
   EXPECT_EQ(m.evaluations, calls);
   EXPECT_LE(m.evaluations, 8);  // grid 3, walk 2 (2.6, 5.2), the vertex and two moves off it
+  // Every evaluation is a sample, in increasing x, with its value; the minimum is among them.
+  ASSERT_EQ(m.samples.size(), static_cast<std::size_t>(m.evaluations));
+  for (std::size_t k = 0; k < m.samples.size(); ++k) {
+    EXPECT_DOUBLE_EQ(m.samples[k].second, 100 * (m.samples[k].first - 3) * (m.samples[k].first - 3));
+    if (k > 0) {
+      EXPECT_LT(m.samples[k - 1].first, m.samples[k].first);
+    }
+  }
+  EXPECT_NE(std::find(m.samples.begin(), m.samples.end(), std::pair{m.x, m.value}), m.samples.end());
 }
 
 TEST(LineMinimum, TheGridFindsTheDeeperOfTwoValleys) {

@@ -184,6 +184,16 @@ TEST(DiagnosisStoppedRuns, CandidatesWhoseRunsStopAreReportedAndLeftOutOfTheRank
   const nlohmann::json j = d.to_json();
   ASSERT_EQ(j.at("failed").size(), 2u);
   EXPECT_EQ(j.at("refit").at("stopped_evaluations").get<int>(), d.refit->stopped_evaluations);
+  // The samples say where: a stopped evaluation is null in the JSON, and only those beyond the limit stopped.
+  const nlohmann::json& samples = j.at("refit").at("samples");
+  ASSERT_EQ(samples.size(), static_cast<std::size_t>(d.refit->evaluations));
+  int stopped = 0;
+  for (const nlohmann::json& sample : samples) {
+    const bool beyond = sample.at(0).get<double>() > CollapsesWhenStrong::kLimit;
+    EXPECT_EQ(sample.at(1).is_null(), beyond) << sample;
+    stopped += beyond;
+  }
+  EXPECT_EQ(stopped, d.refit->stopped_evaluations);
   const std::string md = d.markdown();
   EXPECT_NE(md.find("Left out of the ranking"), std::string::npos) << md;
   EXPECT_NE(md.find("always_collapses (sensitivity)"), std::string::npos) << md;

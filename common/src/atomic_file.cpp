@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <stdexcept>
 
@@ -11,8 +12,12 @@ void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path&)>& write) {
   namespace fs = std::filesystem;
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  // The process id keeps processes apart, the count threads: two threads writing one target at once
+  // (the blind benchmark's generators both making a specimen) would otherwise share a temporary,
+  // and HDF5 refuses to create a file the process holds open.
+  static std::atomic<unsigned long> writes{0};
   fs::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
+  tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(writes++);
   try {
     write(tmp);
     fs::rename(tmp, path);

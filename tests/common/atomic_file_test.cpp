@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,9 +35,9 @@ TEST(AtomicFile, AFailedWriteLeavesNeitherTargetNorTemporary) {
 }
 
 TEST(AtomicFile, ThreadsWritingOneTargetAtOnceEachWriteTheirOwnTemporary) {
-  // Four threads write the same file 200 times each, every writer holding its temporary open
-  // while the others start theirs. With one temporary name per process, a second writer truncated
-  // the first's file under it or found it gone at the rename (the blind benchmark's generators).
+  // Four threads write the same file 200 times each, so that writes overlap. With one temporary
+  // name per process, a second writer truncated the first's file under it or found it gone at the
+  // rename, as the blind benchmark's generators did (335 of the 800 writes failed so).
   const std::filesystem::path target = scratch("shared") / "shared.txt";
   const std::string text(64 * 1024, 'x');
   std::vector<std::thread> threads;

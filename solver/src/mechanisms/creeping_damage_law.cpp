@@ -66,28 +66,12 @@ CreepParams parse_creep(const nlohmann::json& j, const std::string& where) {
   return p;
 }
 
-namespace {
-
-// r^e, by multiplications where e is a small whole number, as the law's 10 is (pow, cbrt and exp
-// here took a third of the reduced blind benchmark's perf samples), by pow otherwise.
-double power(double r, double e) {
-  if (e != std::floor(e) || e > 64) return std::pow(r, e);
-  double result = 1;
-  for (auto n = static_cast<unsigned>(e); n > 0; n >>= 1, r *= r)
-    if (n & 1) result *= r;
-  return result;
-}
-
-}  // namespace
-
 double crept_radius(const PairConstants& c, double radius, double normal_force, double dt, const CreepParams& p) {
   if (!(c.sigma_max > 0) || !(normal_force > 0) || !(radius > 0)) return radius;
-  // Hertz's peak pressure from Fn = (4/3) E* sqrt(R) delta_e^1.5 and p0 = (2 E*/pi) sqrt(delta_e / R),
-  // with delta_e eliminated.
-  const double peak = 2.0 * c.e_star / std::numbers::pi * std::cbrt(0.75 * normal_force / (c.e_star * radius * radius));
-  const double growth = dt / p.creep_time * power(peak / c.sigma_max, p.creep_exponent);
-  // Below a quarter of an ulp of 1, exp rounds to 1: most contacts, far below their strength, skip it.
-  return growth < 0x1p-54 ? radius : radius * std::exp(growth);
+  // Invert Fn = (4/3) E* sqrt(R) delta_e^1.5 for the elastic overlap, then Hertz's peak pressure.
+  const double elastic = std::cbrt(std::pow(0.75 * normal_force / (c.e_star * std::sqrt(radius)), 2.0));
+  const double peak = 2.0 * c.e_star / std::numbers::pi * std::sqrt(elastic / radius);
+  return radius * std::exp(dt / p.creep_time * std::pow(peak / c.sigma_max, p.creep_exponent));
 }
 
 }  // namespace ballast::dem

@@ -25,7 +25,8 @@ TEST(DiagnosisCreep, RadiusGrowsAtTheRateOfTheClosedForm) {
   // An exponent that is not a whole number: half the pressure, 2^-2.5 of the rate.
   EXPECT_NEAR(crept_radius(c, r, quarter, 1e-3, CreepParams{0.5, 2.5}), r * std::exp(1e-3 / 0.5 / std::pow(2, 2.5)),
               1e-12 * r);
-  // Far below the strength the growth is under a quarter of an ulp: the radius keeps its bits.
+  // At 1e-12 of the yield force p0 is 1e-4 of sigma_max (F ~ p0^3), so the growth, 2e-3 * 1e-40,
+  // rounds away against 1: the radius keeps its bits.
   EXPECT_EQ(crept_radius(c, r, at_yield * 1e-12, 1e-3, p), r);
   PairConstants elastic = c;
   elastic.sigma_max = 0;  // a plain pair does not creep

@@ -14,6 +14,12 @@ inline void add_refit_options(CLI::App& app, ballast::analysis::diagnosis::Diagn
   app.add_option("--refit-max", s.refit_max, "most candidates refitted when refitting further ones")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--refit-on-moved", s.refit_on_moved,
+                 "the refit minimises the chi-square of the features its candidate's signature moves by at least "
+                 "this many standard errors (all, where it moves none so far), not of every feature, whose rest the "
+                 "specimens' chaos rerolls at each evaluation; ranking and held-out seeds still judge on all; 0: all")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_flag("--refit-partners", s.refit_partners,
                "refit the finding's main parameter again together with what it trades off against (contact "
                "yielding: beta and the Young's modulus; stress-dependent friction: c2 and the friction; rolling "

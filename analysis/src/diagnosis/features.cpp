@@ -171,6 +171,14 @@ FeatureTable feature_table(const std::vector<Recording>& recordings, const Featu
   return table;
 }
 
+bool feature_needs(const std::string& key, TestKind kind, double normal_load) {
+  if (kind == TestKind::compression) return key.rfind("compression.", 0) == 0;
+  if (key.rfind("shear.", 0) != 0) return false;
+  const std::string rest = key.substr(6);
+  if (rest.find('.') == std::string::npos) return true;  // a trend over the loads
+  return rest.rfind(load_key(normal_load) + ".", 0) == 0;
+}
+
 FeatureDescription describe_feature(const std::string& key) {
   const std::size_t dot = key.rfind('.');
   const std::string feature = key.substr(dot + 1);

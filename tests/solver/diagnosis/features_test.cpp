@@ -157,5 +157,18 @@ TEST(DiagnosisFeatures, TableKeysByTestAndLoadAndTrendsAcrossLoads) {
   EXPECT_EQ(describe_feature("shear.10kN.dilation_angle").phase, "dilation at 10 kN");
 }
 
+TEST(DiagnosisFeatures, AFeatureNeedsTheTestItsKeyNames) {
+  EXPECT_TRUE(feature_needs("compression.hold_creep", TestKind::compression, 0));
+  EXPECT_FALSE(feature_needs("compression.hold_creep", TestKind::shear, 400));
+  EXPECT_TRUE(feature_needs("shear.0.4kN.friction_angle", TestKind::shear, 400));
+  // 0.4 kN is not a prefix match of 0.45 kN's key, nor 1.2 kN of 12 kN's.
+  EXPECT_FALSE(feature_needs("shear.0.4kN.friction_angle", TestKind::shear, 450));
+  EXPECT_FALSE(feature_needs("shear.1.2kN.friction_angle", TestKind::shear, 12000));
+  EXPECT_FALSE(feature_needs("shear.0.4kN.friction_angle", TestKind::compression, 0));
+  // A trend over the loads needs every shear test.
+  EXPECT_TRUE(feature_needs("shear.friction_angle_trend", TestKind::shear, 1200));
+  EXPECT_FALSE(feature_needs("shear.friction_angle_trend", TestKind::compression, 0));
+}
+
 }  // namespace
 }  // namespace ballast::analysis::diagnosis

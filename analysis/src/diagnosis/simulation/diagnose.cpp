@@ -66,7 +66,8 @@ nlohmann::json refit_json(const Refit& r) {
           {"evaluations", r.evaluations},
           {"stopped_evaluations", r.stopped_evaluations},
           {"converged", r.converged},
-          {"samples", samples}};
+          {"samples", samples},
+          {"objective", r.objective}};
 }
 
 // The step a mechanism's signature is taken at: its typical values, or those of `steps`.
@@ -81,13 +82,25 @@ std::vector<double> step_values(const dem::Mechanism& m, const dem::ModelVariant
   return values;
 }
 
+// The tests whose recordings the features of `keys` come from.
+std::vector<TestRequest> tests_needed(const std::vector<Residual>& keys, const std::vector<TestRequest>& tests) {
+  std::vector<TestRequest> out;
+  for (const TestRequest& t : tests)
+    if (std::any_of(keys.begin(), keys.end(),
+                    [&](const Residual& r) { return feature_needs(r.key, t.kind, t.normal_load); }))
+      out.push_back(t);
+  return out;
+}
+
 // The mechanism's main parameter refitted along its logarithm, the others at their steps
 // (line_minimum.h), round where the ranking's amplitude puts it; the objective is the chi-square on
-// the residuals' keys with their weights, infinite where the simulations stop. Nothing when they
-// stop everywhere.
+// the keys of `objective_on` with the weights of `before`, infinite where the simulations stop,
+// and simulates only the tests those features come from; chi2_after is that on all of `before`.
+// Nothing when they stop everywhere.
 std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
                                                     const dem::Mechanism& m, double amplitude,
                                                     const std::vector<Residual>& before,
+                                                    const std::vector<Residual>& objective_on,
                                                     const std::vector<TestRequest>& tests,
                                                     const FeatureSettings& features, const DiagnosisSettings& settings) {
   const std::vector<dem::MechanismParameter> params = m.parameters(base);
@@ -100,17 +113,19 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
     m.apply(on, v);
     return std::pair{on, v};
   };
+  const std::vector<TestRequest> objective_tests = tests_needed(objective_on, tests);
   int stopped = 0;
-  auto objective = [&](double log_value) {
+  auto chi2_on = [&](const std::vector<Residual>& keys, double log_value) {
     std::vector<Recording> runs;
     try {
-      runs = runner.run_all(variant_at(log_value).first, tests, settings.seeds);
+      runs = runner.run_all(variant_at(log_value).first, tests_needed(keys, tests), settings.seeds);
     } catch (const SimulationFailed&) {
       ++stopped;
       return std::numeric_limits<double>::infinity();
     }
-    return chi_square_with_weights_of(before, feature_table(runs, features));
+    return chi_square_with_weights_of(keys, feature_table(runs, features));
   };
+  auto objective = [&](double log_value) { return chi2_on(objective_on, log_value); };
   // The amplitude's guess can be far off (the signature is linear in the strength, the effect need
   // not be: creep's guess was 5.6 times off), so the refit looks first at 4^-2 ... 4^2 times it. A
   // signature that explained nothing gives no guess: the scan is then round the step.
@@ -119,7 +134,7 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   const double lo = std::log(std::max(main.lo, 1e-300)), hi = std::log(main.hi);
   std::vector<std::vector<VariantRunner::Job>> first_look;
   for (double x : line_grid(guess, std::log(4.0), 2, lo, hi))
-    first_look.push_back(VariantRunner::jobs_of(variant_at(x).first, tests, settings.seeds));
+    first_look.push_back(VariantRunner::jobs_of(variant_at(x).first, objective_tests, settings.seeds));
   runner.prefetch(first_look);
   const Minimum min = line_minimum(objective, guess, std::log(4.0), 2, lo, hi, settings.refit);
   if (!std::isfinite(min.value)) return std::nullopt;
@@ -129,7 +144,10 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   for (const auto& p : params) r.names.push_back(p.name);
   r.values = fitted_values;
   r.chi2_before = chi_square(before);
-  r.chi2_after = min.value;
+  const bool on_all = objective_on.size() == before.size();
+  r.chi2_after = on_all ? min.value : chi2_on(before, min.x);
+  if (!on_all)
+    for (const Residual& k : objective_on) r.objective.push_back(k.key);
   r.evaluations = min.evaluations;
   r.stopped_evaluations = stopped;
   r.converged = min.converged;
@@ -353,8 +371,13 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
       const auto k = static_cast<std::size_t>(next - cs.begin());
       const std::string name = next->mechanism;
       stage("refit " + std::to_string(refits.size() + 1) + ": " + name + ", ranked " + std::to_string(k + 1));
+      const auto sig = std::find_if(signatures.begin(), signatures.end(),
+                                    [&](const Signature& s) { return s.mechanism == name; });
+      const std::vector<Residual> objective_on = settings.refit_on_moved > 0 && sig != signatures.end()
+                                                     ? moved_by(d.residuals, *sig, settings.refit_on_moved)
+                                                     : d.residuals;
       auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, d.residuals,
-                                   tests, features, settings);
+                                   objective_on, tests, features, settings);
       if (!refit) {
         d.failed.push_back({name, "refit", "every refit evaluation's simulations stopped"});
         drop_candidate(d.ranking, k, d.residuals, settings.rank);
@@ -483,7 +506,9 @@ std::string Diagnosis::markdown() const {
     md << " (SI); chi-square " << r.chi2_before << " -> " << r.chi2_after << " in " << r.evaluations << " evaluations";
     if (r.stopped_evaluations > 0) md << ", " << r.stopped_evaluations << " of them stopped (counted as worst)";
     if (!r.samples.empty()) {
-      md << "; " << (r.names.empty() ? "value" : r.names.front()) << " (chi-square):";
+      md << "; " << (r.names.empty() ? "value" : r.names.front()) << " (chi-square"
+         << (r.objective.empty() ? "" : " on the " + std::to_string(r.objective.size()) + " features its signature moves")
+         << "):";
       for (const auto& [value, chi2] : r.samples) md << " " << value << " (" << chi2 << ")";
     }
     md << ".\n";

@@ -29,6 +29,10 @@ struct Signature {
 Signature signature(const std::string& mechanism, std::size_t parameters, const std::vector<Residual>& residuals,
                     const FeatureTable& base, const FeatureTable& switched_on);
 
+// The residuals whose signature moves by at least `t` standard errors: the features a mechanism
+// speaks to. All of them where it moves none that far.
+std::vector<Residual> moved_by(const std::vector<Residual>& residuals, const Signature& s, double t);
+
 struct Candidate {
   std::string mechanism;
   std::size_t parameters = 0;

@@ -65,6 +65,11 @@ struct DiagnosisSettings {
   // finding by the criterion; that wants a check on seeds the refit did not see first.
   double refit_while_left = 0;
   std::size_t refit_max = 4;
+  // The refit's objective sums over the features whose signature moves by at least this many
+  // standard errors (attribution.h, moved_by); 0: over every feature. The others are rerolled by
+  // the specimens' chaos at each evaluation and add noise to the valley, not information about the
+  // parameter. The refitted candidates are still ranked, and judged on held-out seeds, on all.
+  double refit_on_moved = 0;
   // Specimen seeds the refit does not see (held_out.h); empty: the finding is the in-sample one.
   std::vector<std::uint64_t> held_out_seeds;
   // The finding recalibrated together with its partners (partner_refit.h). Off by default, as the
@@ -100,6 +105,9 @@ struct Refit {
   // The main parameter's values evaluated (SI, increasing) and their chi-squares (infinite where
   // the simulations stopped): the valley the refit saw.
   std::vector<std::pair<double, double>> samples;
+  // The features the samples' chi-square sums over (DiagnosisSettings::refit_on_moved); empty: all,
+  // and then the samples' minimum is chi2_after.
+  std::vector<std::string> objective;
 };
 
 // A candidate left out of the ranking because its simulations stopped.

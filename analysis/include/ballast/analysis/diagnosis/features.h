@@ -53,6 +53,10 @@ std::map<std::string, double> shear_features(const Recording& r, const FeatureSe
 using FeatureTable = std::map<std::string, std::vector<double>>;
 FeatureTable feature_table(const std::vector<Recording>& recordings, const FeatureSettings& s);
 
+// Whether a feature key needs the recording of a test of this kind (and, in shear, nominal load
+// [N]): what a chi-square on some features must simulate. A trend needs every shear test.
+bool feature_needs(const std::string& key, TestKind kind, double normal_load);
+
 // Where a feature key belongs and how to say it: phase in words, unit and the factor to it.
 struct FeatureDescription {
   std::string phase;   // e.g. "loading branches at high force (60-95 % of the top load)"

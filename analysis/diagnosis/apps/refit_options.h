@@ -25,6 +25,9 @@ inline void add_refit_options(CLI::App& app, ballast::analysis::diagnosis::Diagn
                "yielding: beta and the Young's modulus; stress-dependent friction: c2 and the friction; rolling "
                "resistance: the friction; frame compliance: the Young's modulus), kept where the chi-square falls by "
                "more than ln N per partner and, with held-out seeds, by more than the scatter there");
+  app.add_flag("!--no-final-on-every-seed", s.final_on_every_seed,
+               "keep the refit's value of a finding the held-out seeds confirmed, rather than refitting it on the "
+               "refit's and the held-out seeds together");
   app.add_option("--held-out-seeds", s.held_out_seeds,
                  "specimen seeds the refit does not see: the base and every refitted variant are simulated on them "
                  "too, and the finding is the candidate that beats the unchanged model there (none: the refit's "

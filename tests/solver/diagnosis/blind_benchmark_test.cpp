@@ -34,6 +34,7 @@ TEST(DiagnosisBlind, ReducedBenchmark) {
   s.diagnosis.steps = spec.at("steps");
   s.diagnosis.mechanisms = spec.at("mechanisms").get<std::vector<std::string>>();
   s.diagnosis.seeds = {1, 2};
+  s.diagnosis.refit_on_moved = 3;  // as the whole catalogue's command (README.md) has it
   s.noise.seeds = {1, 2};
   s.tests = {{TestKind::compression, 0, 0}};
   const BenchmarkResult r = blind_benchmark(study, s);

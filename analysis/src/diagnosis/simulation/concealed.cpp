@@ -160,7 +160,9 @@ Score score(const Diagnosis& d, const nlohmann::json& truth, const std::optional
   s.ranked_first = d.ranking.finding && d.ranking.candidates.front().mechanism == planted;
   if (d.refit && d.refit->mechanism == planted) {
     const double truth_value = truth.at("parameters").at(truth.at("main_parameter").get<std::string>());
-    const double found = d.partners && d.partners->kept ? d.partners->main_after : d.refit->values.front();
+    const double found = d.partners && d.partners->kept ? d.partners->main_after
+                         : d.on_every_seed                 ? d.on_every_seed->values.front()
+                                                           : d.refit->values.front();
     s.parameter_error = std::abs(found - truth_value) / std::abs(truth_value);
   }
   if (d.errors_after && d.errors_before.total() > 0)

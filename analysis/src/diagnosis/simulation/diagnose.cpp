@@ -66,6 +66,7 @@ nlohmann::json refit_json(const Refit& r) {
           {"evaluations", r.evaluations},
           {"stopped_evaluations", r.stopped_evaluations},
           {"converged", r.converged},
+          {"seeds", r.seeds},
           {"samples", samples},
           {"objective", r.objective}};
 }
@@ -92,19 +93,17 @@ std::vector<TestRequest> tests_needed(const std::vector<Residual>& keys, const s
   return out;
 }
 
-// The mechanism's main parameter refitted along its logarithm, the others at their steps
-// (line_minimum.h), round where the ranking's amplitude puts it; the objective is the chi-square on
-// the keys of `objective_on` with the weights of `before`, infinite where the simulations stop,
-// and simulates only the tests those features come from; chi2_after is that on all of `before`.
-// Nothing when they stop everywhere.
-std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
-                                                    const dem::Mechanism& m, double amplitude,
-                                                    const std::vector<Residual>& before,
-                                                    const std::vector<Residual>& objective_on,
-                                                    const std::vector<TestRequest>& tests,
-                                                    const FeatureSettings& features, const DiagnosisSettings& settings) {
+// The mechanism's main parameter refitted along its logarithm from exp(x0), the others at
+// `values` (line_minimum.h, a first look at x0 + j spacing, |j| <= reach); the objective is the
+// chi-square on the keys of `objective_on` with the weights of `before` over `seeds`, infinite where
+// the simulations stop, and simulates only the tests those features come from; chi2_after is that
+// on all of `before`. Nothing when they stop everywhere.
+std::optional<std::pair<Refit, dem::ModelVariant>> refit_along(
+    VariantRunner& runner, const dem::ModelVariant& base, const dem::Mechanism& m, const std::vector<double>& values,
+    double x0, double spacing, int reach, const std::vector<Residual>& before, const std::vector<Residual>& objective_on,
+    const std::vector<TestRequest>& tests, const std::vector<std::uint64_t>& seeds, const FeatureSettings& features,
+    const DiagnosisSettings& settings) {
   const std::vector<dem::MechanismParameter> params = m.parameters(base);
-  const std::vector<double> values = step_values(m, base, settings.steps);
   const dem::MechanismParameter& main = params.front();
   auto variant_at = [&](double log_value) {
     std::vector<double> v = values;
@@ -118,7 +117,7 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   auto chi2_on = [&](const std::vector<Residual>& keys, double log_value) {
     std::vector<Recording> runs;
     try {
-      runs = runner.run_all(variant_at(log_value).first, tests_needed(keys, tests), settings.seeds);
+      runs = runner.run_all(variant_at(log_value).first, tests_needed(keys, tests), seeds);
     } catch (const SimulationFailed&) {
       ++stopped;
       return std::numeric_limits<double>::infinity();
@@ -126,23 +125,19 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
     return chi_square_with_weights_of(keys, feature_table(runs, features));
   };
   auto objective = [&](double log_value) { return chi2_on(objective_on, log_value); };
-  // The amplitude's guess can be far off (the signature is linear in the strength, the effect need
-  // not be: creep's guess was 5.6 times off), so the refit looks first at 4^-2 ... 4^2 times it. A
-  // signature that explained nothing gives no guess: the scan is then round the step.
-  const double scale = amplitude > 0 ? std::clamp(amplitude, 0.05, 20.0) : 1.0;
-  const double guess = std::log(values[0]) + std::log(scale) / main.strength_exponent;
   const double lo = std::log(std::max(main.lo, 1e-300)), hi = std::log(main.hi);
   std::vector<std::vector<VariantRunner::Job>> first_look;
-  for (double x : line_grid(guess, std::log(4.0), 2, lo, hi))
-    first_look.push_back(VariantRunner::jobs_of(variant_at(x).first, objective_tests, settings.seeds));
+  for (double x : line_grid(x0, spacing, reach, lo, hi))
+    first_look.push_back(VariantRunner::jobs_of(variant_at(x).first, objective_tests, seeds));
   runner.prefetch(first_look);
-  const Minimum min = line_minimum(objective, guess, std::log(4.0), 2, lo, hi, settings.refit);
+  const Minimum min = line_minimum(objective, x0, spacing, reach, lo, hi, settings.refit);
   if (!std::isfinite(min.value)) return std::nullopt;
   auto [fitted, fitted_values] = variant_at(min.x);
   Refit r;
   r.mechanism = m.name();
   for (const auto& p : params) r.names.push_back(p.name);
   r.values = fitted_values;
+  r.seeds = seeds;
   r.chi2_before = chi_square(before);
   const bool on_all = objective_on.size() == before.size();
   r.chi2_after = on_all ? min.value : chi2_on(before, min.x);
@@ -153,6 +148,41 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   r.converged = min.converged;
   for (const auto& [x, chi2] : min.samples) r.samples.emplace_back(variant_at(x).second[0], chi2);
   return std::pair{r, fitted};
+}
+
+// The ranking's candidate refitted on the refit's seeds, round where its amplitude puts it.
+std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
+                                                    const dem::Mechanism& m, double amplitude,
+                                                    const std::vector<Residual>& before,
+                                                    const std::vector<Residual>& objective_on,
+                                                    const std::vector<TestRequest>& tests,
+                                                    const FeatureSettings& features, const DiagnosisSettings& settings) {
+  const std::vector<double> values = step_values(m, base, settings.steps);
+  // The amplitude's guess can be far off (the signature is linear in the strength, the effect need
+  // not be: creep's guess was 5.6 times off), so the refit looks first at 4^-2 ... 4^2 times it. A
+  // signature that explained nothing gives no guess: the scan is then round the step.
+  const double scale = amplitude > 0 ? std::clamp(amplitude, 0.05, 20.0) : 1.0;
+  const double guess = std::log(values[0]) + std::log(scale) / m.parameters(base).front().strength_exponent;
+  return refit_along(runner, base, m, values, guess, std::log(4.0), 2, before, objective_on, tests, settings.seeds,
+                     features, settings);
+}
+
+// The finding's main parameter estimated again on the refit's and the held-out seeds together,
+// once the held-out seeds have confirmed it: they chose the mechanism, and with twice the
+// specimens its value depends less on which ones the refit saw (contact creep's time on the tiny
+// box: 0.345 s from seeds 1-4, 0.141 s from seeds 5-8, 0.25 s planted). A first look at half and
+// twice the refit's value, on the features the refit's objective had.
+std::optional<std::pair<Refit, dem::ModelVariant>> final_on_every_seed(
+    VariantRunner& runner, const dem::ModelVariant& base, const Refit& refit, const std::vector<Residual>& before,
+    const std::vector<TestRequest>& tests, const FeatureSettings& features, const DiagnosisSettings& settings) {
+  std::vector<Residual> objective_on;
+  for (const Residual& k : before)
+    if (refit.objective.empty() || std::count(refit.objective.begin(), refit.objective.end(), k.key))
+      objective_on.push_back(k);
+  std::vector<std::uint64_t> seeds = settings.seeds;
+  seeds.insert(seeds.end(), settings.held_out_seeds.begin(), settings.held_out_seeds.end());
+  return refit_along(runner, base, dem::find_mechanism(refit.mechanism), refit.values, std::log(refit.values.front()),
+                     std::log(2.0), 1, before, objective_on, tests, seeds, features, settings);
 }
 
 using Refits = std::map<std::string, std::pair<Refit, dem::ModelVariant>>;
@@ -374,7 +404,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
       const auto sig = std::find_if(signatures.begin(), signatures.end(),
                                     [&](const Signature& s) { return s.mechanism == name; });
       const std::vector<Residual> objective_on = settings.refit_on_moved > 0 && sig != signatures.end()
-                                                     ? moved_by(d.residuals, *sig, settings.refit_on_moved)
+                                                     ? moved_by(d.residuals, *sig, settings.refit_on_moved, settings.rank.t_threshold)
                                                      : d.residuals;
       auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, d.residuals,
                                    objective_on, tests, features, settings);
@@ -412,6 +442,13 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
             judge_partners_held_out(runner, *joint, *d.held_out, held_out_before, tests, features, settings);
           if (joint->refit.kept) d.fitted = joint->variant;
           d.partners = joint->refit;
+        }
+      }
+      if (settings.final_on_every_seed && d.held_out && !(d.partners && d.partners->kept)) {
+        stage(r.mechanism + " on every seed");
+        if (auto final_fit = final_on_every_seed(runner, base, r, d.residuals, tests, features, settings)) {
+          d.on_every_seed = final_fit->first;
+          d.fitted = final_fit->second;
         }
       }
       for (const auto& [name, other] : refits)
@@ -456,6 +493,7 @@ nlohmann::json Diagnosis::to_json() const {
   }
   for (const Refit& r : alternatives) j["alternatives"].push_back(refit_json(r));
   if (held_out) j["held_out"] = held_out->to_json();
+  if (on_every_seed) j["on_every_seed"] = refit_json(*on_every_seed);
   if (partners) j["partners"] = partners->to_json();
   if (errors_after) j["errors_after"] = errors_after->to_json();
   j["fitted_variant"] = fitted.to_json();
@@ -501,7 +539,9 @@ std::string Diagnosis::markdown() const {
     row("shear force at " + kn(load), e,
         errors_after ? std::optional<double>{errors_after->shear_force.at(load)} : std::nullopt);
   auto refit_line = [&](const char* what, const Refit& r) {
-    md << "\n" << what << " " << r.mechanism << ":";
+    md << "\n" << what << " " << r.mechanism << " on seeds";
+    for (std::uint64_t seed : r.seeds) md << " " << seed;
+    md << ":";
     for (std::size_t k = 0; k < r.names.size(); ++k) md << " " << r.names[k] << " = " << r.values[k];
     md << " (SI); chi-square " << r.chi2_before << " -> " << r.chi2_after << " in " << r.evaluations << " evaluations";
     if (r.stopped_evaluations > 0) md << ", " << r.stopped_evaluations << " of them stopped (counted as worst)";
@@ -515,6 +555,7 @@ std::string Diagnosis::markdown() const {
   };
   if (refit) refit_line("Refit of", *refit);
   if (partners) md << "\n" << partners->sentence() << "\n";
+  if (on_every_seed) refit_line("Confirmed on the held-out seeds, then refitted on every seed:", *on_every_seed);
   for (const Refit& r : alternatives) refit_line(refit ? "Also refitted, ranked lower:" : "Refitted, not a finding:", r);
   if (held_out) {
     md << "\nHeld out: " << held_out->reason << ".\n\n| candidate | held-out chi-square | criterion |\n|---|---|---|\n";

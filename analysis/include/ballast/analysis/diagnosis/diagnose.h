@@ -77,6 +77,10 @@ struct DiagnosisSettings {
   // diagnosis of the paper's data switches it on, since there the Young's modulus of the
   // Hertz-Mindlin fit must follow contact yielding.
   bool refit_partners = false;
+  // Once held-out seeds confirm a finding (and no partners were kept), its main parameter is
+  // refitted on the refit's and the held-out seeds together, from the refit's value: the fitted
+  // model's. Its chi-squares on all of those seeds are not comparable with the refit's.
+  bool final_on_every_seed = true;
   DescentSettings partners;
   // A model parameter ("young") fitted to the recordings' compression slope before the diagnosis
   // (start_fit.h), on the refit's seeds; empty: the model is diagnosed as given.
@@ -98,6 +102,7 @@ struct Refit {
   std::string mechanism;
   std::vector<std::string> names;
   std::vector<double> values;  // SI, in the mechanism's parameter order
+  std::vector<std::uint64_t> seeds;  // the specimens it was fitted on
   double chi2_before = 0, chi2_after = 0;
   int evaluations = 0;
   int stopped_evaluations = 0;  // of those, evaluations whose simulations stopped (counted as worst)
@@ -128,6 +133,7 @@ struct Diagnosis {
   std::vector<Refit> alternatives;  // the other candidates refitted (all of them where no finding)
   std::optional<HeldOut> held_out;  // where held_out_seeds were given and the ranking had a finding
   std::optional<PartnerRefit> partners;  // of the finding, where it names partners; `fitted` has them if kept
+  std::optional<Refit> on_every_seed;    // of the finding (settings.final_on_every_seed); `fitted` has it
   std::vector<Residual> residuals_after;
   std::optional<CurveErrors> errors_after;
   dem::ModelVariant fitted;  // the base, with the refitted mechanism switched on if any

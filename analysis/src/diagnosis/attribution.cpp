@@ -60,11 +60,10 @@ Signature signature(const std::string& mechanism, std::size_t parameters, const 
   return s;
 }
 
-std::vector<Residual> moved_by(const std::vector<Residual>& residuals, const Signature& s, double moved,
-                               double outside) {
+std::vector<Residual> moved_by(const std::vector<Residual>& residuals, const Signature& s, double t) {
   std::vector<Residual> out;
   for (std::size_t k = 0; k < residuals.size() && k < s.change.size(); ++k)
-    if (std::abs(s.change[k]) >= moved || std::abs(residuals[k].t) > outside) out.push_back(residuals[k]);
+    if (std::abs(s.change[k]) >= t) out.push_back(residuals[k]);
   return out.empty() ? residuals : out;
 }
 

@@ -78,21 +78,19 @@ TEST(DiagnosisAttribution, ARefittedChiSquareReordersTheCandidatesAndDecidesTheF
   EXPECT_FALSE(r.finding) << r.reason;
 }
 
-TEST(DiagnosisAttribution, TheRefitsObjectiveKeepsTheFeaturesItsSignatureMovesAndThoseOutsideTheScatter) {
-  std::vector<Residual> res = with_t({2, 1, -2.5, 0.5, -3.5});
-  const char* keys[] = {"f0", "f1", "f2", "f3", "f4"};
+TEST(DiagnosisAttribution, TheRefitsObjectiveKeepsTheFeaturesItsSignatureMoves) {
+  std::vector<Residual> res = with_t({5, 1, -4, 0.5});
+  const char* keys[] = {"f0", "f1", "f2", "f3"};
   for (std::size_t i = 0; i < res.size(); ++i) res[i].key = keys[i];
-  // |change| >= 3 on f0 (3 exactly: the bound is inclusive) and f2 (-7); f4 moves little but lies
-  // outside the scatter (|t| 3.5 > 3); f1 and f3 do neither.
-  const std::vector<Residual> moved = moved_by(res, {"a", 1, {3, 2.9, -7, 0, 0.1}}, 3, 3);
-  ASSERT_EQ(moved.size(), 3u);
+  // |change| >= 3 on f0 (3 exactly: the bound is inclusive) and f2 (-7); f1 and f3 move less,
+  // whatever their residual.
+  const std::vector<Residual> moved = moved_by(res, {"a", 1, {3, 2.9, -7, 0}}, 3);
+  ASSERT_EQ(moved.size(), 2u);
   EXPECT_EQ(moved[0].key, "f0");
   EXPECT_EQ(moved[1].key, "f2");
-  EXPECT_DOUBLE_EQ(moved[1].t, -2.5);
-  EXPECT_EQ(moved[2].key, "f4");
-  // A signature that moves nothing that far, with nothing outside the scatter, leaves the
-  // objective on every feature.
-  EXPECT_EQ(moved_by(res, {"b", 1, {1, -1, 2, 0, 0}}, 3, 4).size(), 5u);
+  EXPECT_DOUBLE_EQ(moved[1].t, -4);
+  // A signature that moves nothing that far leaves the objective on every feature.
+  EXPECT_EQ(moved_by(res, {"b", 1, {1, -1, 2, 0}}, 3).size(), 4u);
 }
 
 }  // namespace

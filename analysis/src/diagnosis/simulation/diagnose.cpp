@@ -404,7 +404,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
       const auto sig = std::find_if(signatures.begin(), signatures.end(),
                                     [&](const Signature& s) { return s.mechanism == name; });
       const std::vector<Residual> objective_on = settings.refit_on_moved > 0 && sig != signatures.end()
-                                                     ? moved_by(d.residuals, *sig, settings.refit_on_moved, settings.rank.t_threshold)
+                                                     ? moved_by(d.residuals, *sig, settings.refit_on_moved)
                                                      : d.residuals;
       auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, d.residuals,
                                    objective_on, tests, features, settings);

@@ -29,12 +29,9 @@ struct Signature {
 Signature signature(const std::string& mechanism, std::size_t parameters, const std::vector<Residual>& residuals,
                     const FeatureTable& base, const FeatureTable& switched_on);
 
-// The features a refit of the mechanism answers to: those its signature moves by at least `moved`
-// standard errors, and those already outside the scatter (|t| above `outside`), where the mismatch
-// is even if the step does not show it (a law change moves other features at the fitted strength
-// than at its step). All of them where that leaves none.
-std::vector<Residual> moved_by(const std::vector<Residual>& residuals, const Signature& s, double moved,
-                               double outside);
+// The features a refit of the mechanism answers to: those its signature moves by at least `t`
+// standard errors. All of them where it moves none that far.
+std::vector<Residual> moved_by(const std::vector<Residual>& residuals, const Signature& s, double t);
 
 struct Candidate {
   std::string mechanism;

@@ -46,6 +46,23 @@ TEST_F(DiagnosisHeldOutSeeds, APlantedComplianceIsConfirmedOnSpecimensTheRefitDi
   ASSERT_EQ(d.held_out->candidates.size(), 1u);
   EXPECT_LT(d.held_out->candidates.front().chi2, 0.5 * d.held_out->null_chi2);
   EXPECT_NE(d.markdown().find("Held out: on seeds the refit did not see (3 4)"), std::string::npos) << d.markdown();
+  // Confirmed, the compliance is refitted on all four seeds, and that is the fitted model's. The
+  // recordings are seeds 1 and 2 seen through the frame, so seeds 3 and 4 pull it by their
+  // specimens' difference; it stays within the 25 %.
+  ASSERT_TRUE(d.on_every_seed.has_value());
+  EXPECT_EQ(d.on_every_seed->seeds, (std::vector<std::uint64_t>{1, 2, 3, 4}));
+  EXPECT_NEAR(d.on_every_seed->values.front(), 1e-6, 0.25e-6);
+  EXPECT_DOUBLE_EQ(d.fitted.frame_compliance, d.on_every_seed->values.front());
+  EXPECT_NE(d.markdown().find("then refitted on every seed: frame_compliance on seeds 1 2 3 4"), std::string::npos)
+      << d.markdown();
+}
+
+TEST_F(DiagnosisHeldOutSeeds, WithoutTheFinalRefitTheFittedModelIsTheRefits) {
+  settings_.final_on_every_seed = false;
+  const Diagnosis d = diagnose(runner_, base_, recordings_on({1, 2}, 1e-6), settings_);
+  ASSERT_TRUE(d.refit.has_value()) << d.ranking.reason;
+  EXPECT_FALSE(d.on_every_seed.has_value());
+  EXPECT_DOUBLE_EQ(d.fitted.frame_compliance, d.refit->values.front());
 }
 
 TEST_F(DiagnosisHeldOutSeeds, WhatTheRefitMadeOfOtherSpecimensIsNotAFinding) {

@@ -161,7 +161,8 @@ TEST(DiagnosisFeatures, AFeatureNeedsTheTestItsKeyNames) {
   EXPECT_TRUE(feature_needs("compression.hold_creep", TestKind::compression, 0));
   EXPECT_FALSE(feature_needs("compression.hold_creep", TestKind::shear, 400));
   EXPECT_TRUE(feature_needs("shear.0.4kN.friction_angle", TestKind::shear, 400));
-  // 0.4 kN is not a prefix match of 0.45 kN's key, nor 1.2 kN of 12 kN's.
+  // Keys round the load to 0.1 kN (feature_table): 450 N is 0.5 kN's test, not 0.4 kN's, and
+  // 12 kN is not 1.2 kN.
   EXPECT_FALSE(feature_needs("shear.0.4kN.friction_angle", TestKind::shear, 450));
   EXPECT_FALSE(feature_needs("shear.1.2kN.friction_angle", TestKind::shear, 12000));
   EXPECT_FALSE(feature_needs("shear.0.4kN.friction_angle", TestKind::compression, 0));

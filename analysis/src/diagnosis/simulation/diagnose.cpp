@@ -114,17 +114,17 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_along(
   };
   const std::vector<TestRequest> objective_tests = tests_needed(objective_on, tests);
   int stopped = 0;
-  auto chi2_on = [&](const std::vector<Residual>& keys, double log_value) {
+  auto chi2_on = [&](const std::vector<Residual>& keys, const std::vector<TestRequest>& run, double log_value) {
     std::vector<Recording> runs;
     try {
-      runs = runner.run_all(variant_at(log_value).first, tests_needed(keys, tests), seeds);
+      runs = runner.run_all(variant_at(log_value).first, run, seeds);
     } catch (const SimulationFailed&) {
       ++stopped;
       return std::numeric_limits<double>::infinity();
     }
     return chi_square_with_weights_of(keys, feature_table(runs, features));
   };
-  auto objective = [&](double log_value) { return chi2_on(objective_on, log_value); };
+  auto objective = [&](double log_value) { return chi2_on(objective_on, objective_tests, log_value); };
   const double lo = std::log(std::max(main.lo, 1e-300)), hi = std::log(main.hi);
   std::vector<std::vector<VariantRunner::Job>> first_look;
   for (double x : line_grid(x0, spacing, reach, lo, hi))
@@ -140,7 +140,7 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_along(
   r.seeds = seeds;
   r.chi2_before = chi_square(before);
   const bool on_all = objective_on.size() == before.size();
-  r.chi2_after = on_all ? min.value : chi2_on(before, min.x);
+  r.chi2_after = on_all ? min.value : chi2_on(before, tests, min.x);
   if (!on_all)
     for (const Residual& k : objective_on) r.objective.push_back(k.key);
   r.evaluations = min.evaluations;

@@ -55,6 +55,17 @@ TEST_F(DiagnosisHeldOutSeeds, APlantedComplianceIsConfirmedOnSpecimensTheRefitDi
   EXPECT_DOUBLE_EQ(d.fitted.frame_compliance, d.on_every_seed->values.front());
   EXPECT_NE(d.markdown().find("then refitted on every seed: frame_compliance on seeds 1 2 3 4"), std::string::npos)
       << d.markdown();
+  // Eq. 1, before and after, is of the medians over all four seeds (the same runs, so to the bit).
+  const std::vector<std::uint64_t> every_seed = {1, 2, 3, 4};
+  EXPECT_EQ(d.eq1_seeds, every_seed);
+  const std::vector<TestRequest> compression = {{TestKind::compression, 0, 0}};
+  const std::vector<Recording> recordings = recordings_on({1, 2}, 1e-6);
+  EXPECT_EQ(d.errors_before.compression_path,
+            curve_errors(recordings, runner_.run_all(base_, compression, every_seed)).compression_path);
+  ASSERT_TRUE(d.errors_after.has_value());
+  EXPECT_EQ(d.errors_after->compression_path,
+            curve_errors(recordings, runner_.run_all(d.fitted, compression, every_seed)).compression_path);
+  EXPECT_NE(d.markdown().find("| Eq. 1 error, medians over seeds 1 2 3 4 |"), std::string::npos) << d.markdown();
 }
 
 TEST_F(DiagnosisHeldOutSeeds, WithoutTheFinalRefitTheFittedModelIsTheRefits) {
@@ -75,6 +86,7 @@ TEST_F(DiagnosisHeldOutSeeds, WhatTheRefitMadeOfOtherSpecimensIsNotAFinding) {
   EXPECT_FALSE(d.ranking.finding) << d.ranking.reason;
   EXPECT_FALSE(d.refit.has_value());
   EXPECT_EQ(d.fitted, base_);
+  EXPECT_EQ(d.eq1_seeds, settings_.seeds);  // nothing refitted is compared on the held-out seeds
   ASSERT_EQ(d.alternatives.size(), 1u);  // what was refitted is still reported
   EXPECT_EQ(d.alternatives.front().mechanism, "frame_compliance");
 }

@@ -228,8 +228,9 @@ BenchmarkResult blind_benchmark(const Study& study, const BenchmarkSettings& set
       PlantJudgement plant = judge_plant(study, settings, c, runner, recordings);
       summary = std::move(plant.summary);
       truth_check = std::move(plant.truth);
-      // The floor: the true model on the diagnosis's seeds (the scorer knows the truth; the diagnosis did not).
-      floor = curve_errors(recordings, runner.run_all(planted_on(base, c), settings.tests, settings.diagnosis.seeds));
+      // The floor: the true model on the seeds of the diagnosis's Eq. 1 (the scorer knows the truth; the
+      // diagnosis did not).
+      floor = curve_errors(recordings, runner.run_all(planted_on(base, c), settings.tests, d.eq1_seeds));
     }
     BenchmarkCaseResult r{c, d, score(d, truth, floor), summary, floor, truth_check, 0};
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -350,6 +350,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
   d.fitted = base;
   d.residuals = residuals(measured, base_features, settings.residuals);
   d.errors_before = curve_errors(recordings, base_runs);
+  d.eq1_seeds = settings.seeds;
 
   std::vector<Signature> signatures;
   for (const auto& [m, on] : steps) {
@@ -455,7 +456,17 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
         if (name != r.mechanism) d.alternatives.push_back(other.first);
       const std::vector<Recording> after = runner.run_all(d.fitted, tests, settings.seeds);
       d.residuals_after = on_keys(d.residuals, residuals(measured, feature_table(after, features), settings.residuals));
-      d.errors_after = curve_errors(recordings, after);
+      // Eq. 1 compares medians, and on a small box a median of four specimens is itself a draw (contact
+      // yielding's dilation at 1.2 kN went 2.90 -> 4.36 between two refitted values 50 % apart): where
+      // held-out seeds were simulated, before and after are over all of them. The held-out judgement
+      // (of the refit or of its partners) or the refit on every seed has made each of these runs.
+      if (d.held_out) {
+        d.eq1_seeds.insert(d.eq1_seeds.end(), settings.held_out_seeds.begin(), settings.held_out_seeds.end());
+        d.errors_before = curve_errors(recordings, runner.run_all(base, tests, d.eq1_seeds));
+        d.errors_after = curve_errors(recordings, runner.run_all(d.fitted, tests, d.eq1_seeds));
+      } else {
+        d.errors_after = curve_errors(recordings, after);
+      }
     } else {
       for (const auto& [name, r] : refits) d.alternatives.push_back(r.first);
     }
@@ -487,6 +498,7 @@ nlohmann::json Diagnosis::to_json() const {
     j["failed"].push_back({{"mechanism", f.mechanism}, {"stage", f.stage}, {"error", f.error}});
   j["words"] = words;
   j["errors_before"] = errors_before.to_json();
+  j["eq1_seeds"] = eq1_seeds;
   if (refit) {
     j["refit"] = refit_json(*refit);
     j["residuals_after"] = residuals_json(residuals_after);
@@ -517,7 +529,9 @@ std::string Diagnosis::markdown() const {
     md << "\nLeft out of the ranking, their simulations stopped:\n";
     for (const FailedCandidate& f : failed) md << "- " << f.mechanism << " (" << f.stage << "): " << f.error << "\n";
   }
-  md << "\n| Eq. 1 error | before | after |\n|---|---|---|\n";
+  md << "\n| Eq. 1 error, medians over seeds";
+  for (std::uint64_t seed : eq1_seeds) md << " " << seed;
+  md << " | before | after |\n|---|---|---|\n";
   auto row = [&](const std::string& what, double before, std::optional<double> after) {
     md << "| " << what << " | " << before << " | ";
     if (after) md << *after;

@@ -20,7 +20,8 @@
 //      (held_out.h): the finding must hold there;
 //   5. the finding's main parameter refitted again together with its partners (partner_refit.h),
 //      kept where they earn their parameters (and hold on the held-out seeds);
-//   6. the paper's Eq. 1 errors of the medians before and after.
+//   6. the paper's Eq. 1 errors of the medians before and after (over the held-out seeds too, where
+//      they were simulated).
 // A candidate whose sensitivity runs stop (SimulationFailed: a sphere left the box, say) is reported
 // as failed and left out of the ranking; in a refit, an evaluation that stops counts as the worst
 // (an infinite chi-square), and a candidate whose every refit evaluation stops is dropped. Only the
@@ -129,6 +130,9 @@ struct Diagnosis {
   std::vector<FailedCandidate> failed;
   std::string words;
   CurveErrors errors_before;
+  // The specimens errors_before and errors_after are medians over: the refit's seeds, and the
+  // held-out ones too where they were simulated and the finding refitted.
+  std::vector<std::uint64_t> eq1_seeds;
   std::optional<Refit> refit;       // of the finding
   std::vector<Refit> alternatives;  // the other candidates refitted (all of them where no finding)
   std::optional<HeldOut> held_out;  // where held_out_seeds were given and the ranking had a finding

@@ -16,7 +16,8 @@ inline void add_refit_options(CLI::App& app, ballast::analysis::diagnosis::Diagn
       ->capture_default_str();
   app.add_option("--refit-on-moved", s.refit_on_moved,
                  "the refit minimises the chi-square of the features its candidate's signature moves by at least "
-                 "this many standard errors (all, where it moves none that far), not of every feature, whose rest the "
+                 "this many standard errors (where its step moves none that far, those it moves at the refit's first "
+                 "guess of its strength; all, where that moves none either), not of every feature, whose rest the "
                  "specimens' chaos rerolls at each evaluation; ranking and held-out seeds still judge on all; 0: all")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -49,8 +49,16 @@ class Saturating final : public TestCompliance {
   double seen(double value) const override { return std::min(value, kPlanted / 50); }
 };
 
+// At its step a thousandth of itself, so that no feature moves by 3 standard errors there; from a
+// quarter of the planted compliance up, the compliance itself.
+class FaintAtItsStep final : public TestCompliance {
+  std::string name() const override { return "faint_at_its_step"; }
+  double seen(double value) const override { return value < kPlanted / 4 ? value / 1000 : value; }
+};
+
 BALLAST_REGISTER_MECHANISM(WrongWayAtItsStep);
 BALLAST_REGISTER_MECHANISM(Saturating);
+BALLAST_REGISTER_MECHANISM(FaintAtItsStep);
 
 const Candidate& candidate(const Diagnosis& d, const std::string& mechanism) {
   const auto& cs = d.ranking.candidates;
@@ -85,6 +93,29 @@ TEST_F(DiagnosisFurtherRefits, AMechanismItsStepMisrepresentsIsRefittedWhenNoRef
   ASSERT_EQ(d.alternatives.size(), 1u);
   EXPECT_EQ(d.alternatives.front().mechanism, "saturating");
   EXPECT_GT(d.alternatives.front().chi2_after, settings_.refit_while_left * d.alternatives.front().chi2_before);
+}
+
+// With the refit on the features its candidate moves (refit_on_moved), a step that moves none says
+// nothing about which ones: they are judged where the refit starts, at the ranking's guess of the
+// strength (20 steps, its amplitude's clamp), where the double is the compliance itself.
+TEST_F(DiagnosisFurtherRefits, AStepThatMovesNothingLeavesTheObjectiveToWhereTheRefitStarts) {
+  settings_.mechanisms = {"faint_at_its_step"};
+  settings_.refit_on_moved = 3;
+  // The slopes' standard errors come from the stiff base's two specimens (slopes of 1e7-3e7 N/m
+  // against the recordings' 9e5), so from 5e-7 to 3e-5 m/N the chi-square stays within 1 (0.24 to
+  // 0.98, measured): the refit narrows to its 10 % only where it does not stop at the scatter.
+  settings_.refit.tolerance = 1e-3;
+  const Diagnosis d = diagnose(runner_, base_, recordings_, settings_);
+  ASSERT_TRUE(d.refit.has_value()) << d.ranking.reason;
+  EXPECT_TRUE(d.refit->objective_at_start);
+  EXPECT_FALSE(d.refit->objective.empty());  // empty: every feature
+  EXPECT_LT(d.refit->objective.size(), d.residuals.size());
+  const auto& keys = d.refit->objective;
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "compression.loading_slope_low"), keys.end())
+      << "a frame's compliance softens the loading branches";
+  EXPECT_NEAR(d.refit->values.front(), kPlanted, 0.25 * kPlanted) << d.markdown();
+  EXPECT_NE(d.markdown().find("features it moves where the refit starts (its step moved none)"), std::string::npos)
+      << d.markdown();
 }
 
 TEST_F(DiagnosisFurtherRefits, OffByDefaultOnlyTheRankingsCandidatesAreRefitted) {

@@ -68,7 +68,8 @@ nlohmann::json refit_json(const Refit& r) {
           {"converged", r.converged},
           {"seeds", r.seeds},
           {"samples", samples},
-          {"objective", r.objective}};
+          {"objective", r.objective},
+          {"objective_at_start", r.objective_at_start}};
 }
 
 // The step a mechanism's signature is taken at: its typical values, or those of `steps`.
@@ -93,6 +94,17 @@ std::vector<TestRequest> tests_needed(const std::vector<Residual>& keys, const s
   return out;
 }
 
+// The base with the mechanism switched on at `values`, its main parameter at exp(log_value) inside
+// its range; the values applied.
+std::pair<dem::ModelVariant, std::vector<double>> with_main_at(const dem::ModelVariant& base, const dem::Mechanism& m,
+                                                               std::vector<double> values, double log_value) {
+  const dem::MechanismParameter main = m.parameters(base).front();
+  values[0] = std::clamp(std::exp(log_value), std::max(main.lo, 1e-300), main.hi);
+  dem::ModelVariant on = base;
+  m.apply(on, values);
+  return {on, values};
+}
+
 // The mechanism's main parameter refitted along its logarithm from exp(x0), the others at
 // `values` (line_minimum.h, a first look at x0 + j spacing, |j| <= reach); the objective is the
 // chi-square on the keys of `objective_on` with the weights of `before` over `seeds`, infinite where
@@ -105,13 +117,7 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_along(
     const DiagnosisSettings& settings) {
   const std::vector<dem::MechanismParameter> params = m.parameters(base);
   const dem::MechanismParameter& main = params.front();
-  auto variant_at = [&](double log_value) {
-    std::vector<double> v = values;
-    v[0] = std::clamp(std::exp(log_value), std::max(main.lo, 1e-300), main.hi);
-    dem::ModelVariant on = base;
-    m.apply(on, v);
-    return std::pair{on, v};
-  };
+  auto variant_at = [&](double log_value) { return with_main_at(base, m, values, log_value); };
   const std::vector<TestRequest> objective_tests = tests_needed(objective_on, tests);
   int stopped = 0;
   auto chi2_on = [&](const std::vector<Residual>& keys, const std::vector<TestRequest>& run, double log_value) {
@@ -150,11 +156,16 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_along(
   return std::pair{r, fitted};
 }
 
-// The ranking's candidate refitted on the refit's seeds, round where its amplitude puts it.
+// The ranking's candidate refitted on the refit's seeds, round where its amplitude puts it. With
+// settings.refit_on_moved, on the features its step's signature moves that far; where the step
+// moves none that far, on those it moves at the refit's start (the first look's middle, which is
+// simulated on every test anyway while the objective is every feature): a step too small to stand
+// out of the chaos says nothing about which features the mechanism answers to (stress-dependent
+// friction's c1 of 0.15 on the tiny box, planted at 0.8).
 std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner& runner, const dem::ModelVariant& base,
-                                                    const dem::Mechanism& m, double amplitude,
+                                                    const FeatureTable& base_features, const dem::Mechanism& m,
+                                                    const Signature* step_signature, double amplitude,
                                                     const std::vector<Residual>& before,
-                                                    const std::vector<Residual>& objective_on,
                                                     const std::vector<TestRequest>& tests,
                                                     const FeatureSettings& features, const DiagnosisSettings& settings) {
   const std::vector<double> values = step_values(m, base, settings.steps);
@@ -163,8 +174,24 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
   // signature that explained nothing gives no guess: the scan is then round the step.
   const double scale = amplitude > 0 ? std::clamp(amplitude, 0.05, 20.0) : 1.0;
   const double guess = std::log(values[0]) + std::log(scale) / m.parameters(base).front().strength_exponent;
-  return refit_along(runner, base, m, values, guess, std::log(4.0), 2, before, objective_on, tests, settings.seeds,
-                     features, settings);
+  std::vector<Residual> objective_on = before;
+  bool at_start = false;
+  if (settings.refit_on_moved > 0 && step_signature) {
+    objective_on = moved_by(before, *step_signature, settings.refit_on_moved);
+    if (objective_on.size() == before.size()) {
+      try {
+        const FeatureTable f = feature_table(runner.run_all(with_main_at(base, m, values, guess).first, tests, settings.seeds), features);
+        objective_on = moved_by(before, signature(m.name(), 1, before, base_features, f), settings.refit_on_moved);
+        at_start = objective_on.size() < before.size();
+      } catch (const SimulationFailed&) {
+        // the refit's first look meets the same stop and counts it as the worst
+      }
+    }
+  }
+  auto refit = refit_along(runner, base, m, values, guess, std::log(4.0), 2, before, objective_on, tests,
+                           settings.seeds, features, settings);
+  if (refit) refit->first.objective_at_start = at_start;
+  return refit;
 }
 
 // The finding's main parameter estimated again on the refit's and the held-out seeds together,
@@ -181,8 +208,11 @@ std::optional<std::pair<Refit, dem::ModelVariant>> final_on_every_seed(
       objective_on.push_back(k);
   std::vector<std::uint64_t> seeds = settings.seeds;
   seeds.insert(seeds.end(), settings.held_out_seeds.begin(), settings.held_out_seeds.end());
-  return refit_along(runner, base, dem::find_mechanism(refit.mechanism), refit.values, std::log(refit.values.front()),
-                     std::log(2.0), 1, before, objective_on, tests, seeds, features, settings);
+  auto final_fit = refit_along(runner, base, dem::find_mechanism(refit.mechanism), refit.values,
+                               std::log(refit.values.front()), std::log(2.0), 1, before, objective_on, tests, seeds,
+                               features, settings);
+  if (final_fit) final_fit->first.objective_at_start = refit.objective_at_start;
+  return final_fit;
 }
 
 using Refits = std::map<std::string, std::pair<Refit, dem::ModelVariant>>;
@@ -404,11 +434,9 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
       stage("refit " + std::to_string(refits.size() + 1) + ": " + name + ", ranked " + std::to_string(k + 1));
       const auto sig = std::find_if(signatures.begin(), signatures.end(),
                                     [&](const Signature& s) { return s.mechanism == name; });
-      const std::vector<Residual> objective_on = settings.refit_on_moved > 0 && sig != signatures.end()
-                                                     ? moved_by(d.residuals, *sig, settings.refit_on_moved)
-                                                     : d.residuals;
-      auto refit = refit_mechanism(runner, base, dem::find_mechanism(name), next->amplitude, d.residuals,
-                                   objective_on, tests, features, settings);
+      auto refit = refit_mechanism(runner, base, base_features, dem::find_mechanism(name),
+                                   sig != signatures.end() ? &*sig : nullptr, next->amplitude, d.residuals, tests,
+                                   features, settings);
       if (!refit) {
         d.failed.push_back({name, "refit", "every refit evaluation's simulations stopped"});
         drop_candidate(d.ranking, k, d.residuals, settings.rank);
@@ -561,7 +589,9 @@ std::string Diagnosis::markdown() const {
     if (r.stopped_evaluations > 0) md << ", " << r.stopped_evaluations << " of them stopped (counted as worst)";
     if (!r.samples.empty()) {
       md << "; " << (r.names.empty() ? "value" : r.names.front()) << " (chi-square"
-         << (r.objective.empty() ? "" : " on the " + std::to_string(r.objective.size()) + " features its signature moves")
+         << (r.objective.empty() ? ""
+             : " on the " + std::to_string(r.objective.size()) + " features " +
+                   (r.objective_at_start ? "it moves where the refit starts (its step moved none)" : "its signature moves"))
          << "):";
       for (const auto& [value, chi2] : r.samples) md << " " << value << " (" << chi2 << ")";
     }

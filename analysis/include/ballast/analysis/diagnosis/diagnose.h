@@ -67,7 +67,8 @@ struct DiagnosisSettings {
   double refit_while_left = 0;
   std::size_t refit_max = 4;
   // The refit's objective sums over the features whose signature moves by at least this many
-  // standard errors (attribution.h, moved_by); 0: over every feature. The others are rerolled by
+  // standard errors (attribution.h, moved_by; where the sensitivity step moves none that far, those
+  // the candidate moves at the refit's first guess of its strength); 0: over every feature. The others are rerolled by
   // the specimens' chaos at each evaluation and add noise to the valley, not information about the
   // parameter. The refitted candidates are still ranked, and judged on held-out seeds, on all.
   double refit_on_moved = 0;
@@ -114,6 +115,9 @@ struct Refit {
   // The features the samples' chi-square sums over (DiagnosisSettings::refit_on_moved); empty: all,
   // and then the samples' minimum is chi2_after.
   std::vector<std::string> objective;
+  // Whether those are the features the candidate moves at the refit's start rather than at its
+  // sensitivity step (which moved none by refit_on_moved standard errors).
+  bool objective_at_start = false;
 };
 
 // A candidate left out of the ranking because its simulations stopped.

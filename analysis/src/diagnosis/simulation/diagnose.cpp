@@ -180,7 +180,8 @@ std::optional<std::pair<Refit, dem::ModelVariant>> refit_mechanism(VariantRunner
     objective_on = moved_by(before, *step_signature, settings.refit_on_moved);
     if (objective_on.size() == before.size()) {
       try {
-        const FeatureTable f = feature_table(runner.run_all(with_main_at(base, m, values, guess).first, tests, settings.seeds), features);
+        const dem::ModelVariant at_guess = with_main_at(base, m, values, guess).first;
+        const FeatureTable f = feature_table(runner.run_all(at_guess, tests, settings.seeds), features);
         objective_on = moved_by(before, signature(m.name(), 1, before, base_features, f), settings.refit_on_moved);
         at_start = objective_on.size() < before.size();
       } catch (const SimulationFailed&) {

@@ -94,6 +94,13 @@ std::vector<TestRequest> tests_needed(const std::vector<Residual>& keys, const s
   return out;
 }
 
+// The refit's seeds and the held-out ones.
+std::vector<std::uint64_t> every_seed(const DiagnosisSettings& settings) {
+  std::vector<std::uint64_t> seeds = settings.seeds;
+  seeds.insert(seeds.end(), settings.held_out_seeds.begin(), settings.held_out_seeds.end());
+  return seeds;
+}
+
 // The base with the mechanism switched on at `values`, its main parameter at exp(log_value) inside
 // its range; the values applied.
 std::pair<dem::ModelVariant, std::vector<double>> with_main_at(const dem::ModelVariant& base, const dem::Mechanism& m,
@@ -207,8 +214,7 @@ std::optional<std::pair<Refit, dem::ModelVariant>> final_on_every_seed(
   for (const Residual& k : before)
     if (refit.objective.empty() || std::count(refit.objective.begin(), refit.objective.end(), k.key))
       objective_on.push_back(k);
-  std::vector<std::uint64_t> seeds = settings.seeds;
-  seeds.insert(seeds.end(), settings.held_out_seeds.begin(), settings.held_out_seeds.end());
+  const std::vector<std::uint64_t> seeds = every_seed(settings);
   auto final_fit = refit_along(runner, base, dem::find_mechanism(refit.mechanism), refit.values,
                                std::log(refit.values.front()), std::log(2.0), 1, before, objective_on, tests, seeds,
                                features, settings);
@@ -490,7 +496,7 @@ Diagnosis diagnose(VariantRunner& runner, const dem::ModelVariant& given, const 
       // held-out seeds were simulated, before and after are over all of them. The held-out judgement
       // (of the refit or of its partners) or the refit on every seed has made each of these runs.
       if (d.held_out) {
-        d.eq1_seeds.insert(d.eq1_seeds.end(), settings.held_out_seeds.begin(), settings.held_out_seeds.end());
+        d.eq1_seeds = every_seed(settings);
         d.errors_before = curve_errors(recordings, runner.run_all(base, tests, d.eq1_seeds));
         d.errors_after = curve_errors(recordings, runner.run_all(d.fitted, tests, d.eq1_seeds));
       } else {

@@ -70,7 +70,8 @@ struct DiagnosisSettings {
   // standard errors (attribution.h, moved_by; where the sensitivity step moves none that far, those
   // the candidate moves at the refit's first guess of its strength); 0: over every feature. The
   // others are rerolled by the specimens' chaos at each evaluation and add noise to the valley, not
-  // information about the parameter. The refitted candidates are still ranked, and judged on held-out seeds, on all.
+  // information about the parameter. The refitted candidates are still ranked, and judged on
+  // held-out seeds, on all.
   double refit_on_moved = 0;
   // Specimen seeds the refit does not see (held_out.h); empty: the finding is the in-sample one.
   std::vector<std::uint64_t> held_out_seeds;

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,6 +31,24 @@ struct Row {
   double rate() const { return static_cast<double>(steps) * static_cast<double>(spheres) / time.wall; }
 };
 
+// FNV-1a over the bits of every sphere's position and velocity: two builds that print the same
+// value ended the run in the same state, to the bit.
+std::uint64_t state_hash(const Simulation& sim) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto mix = [&](const Vec3& v) {
+    for (int a = 0; a < 3; ++a) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v[a], sizeof bits);
+      for (int b = 0; b < 8; ++b) h = (h ^ ((bits >> (8 * b)) & 0xff)) * 1099511628211ull;
+    }
+  };
+  for (std::size_t k = 0; k < sim.spheres().size(); ++k) {
+    mix(sim.spheres().position[k]);
+    mix(sim.spheres().velocity[k]);
+  }
+  return h;
+}
+
 Row time_ours(const std::filesystem::path& packing_file, const std::string& law, const ballast::Study& study,
               int threads, std::uint64_t steps, double skin, const std::string& split) {
   omp_set_num_threads(threads);
@@ -49,7 +68,11 @@ Row time_ours(const std::filesystem::path& packing_file, const std::string& law,
   r.time = timed([&] { sim.run(steps); });
   const ContactStatistics st = sim.contact_statistics();
   r.note = std::to_string(st.contacts) + " contacts, " + std::to_string(sim.sphere_pairs().size() + sim.wall_pairs().size()) +
-           " listed pairs, " + std::to_string(sim.list_builds() - builds) + " list builds";
+           " listed pairs, " + std::to_string(sim.list_builds() - builds) + " list builds, state " + [&] {
+             char hex[17];
+             std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(state_hash(sim)));
+             return std::string(hex);
+           }();
   return r;
 }
 

@@ -56,28 +56,67 @@ inline void clear_slot(PairList& pl, std::size_t p) {
 }
 
 // Relative velocity of body 2 with respect to body 1 (ScGeom::getIncidentVel, avoidGranularRatcheting).
-inline Vec3 incident_velocity(const Vec3& v1, const Vec3& w1, double r1, const Vec3& v2, const Vec3& w2,
-                              double r2, double overlap, const Vec3& n) {
-  const double alpha = (r1 + r2) / (r1 + r2 - overlap);
-  return (v2 - v1) * alpha + w2.cross(-r2 * n) - w1.cross(r1 * n);
+template <class T>
+[[gnu::always_inline]] inline VecOf<T> incident_velocity(const VecOf<T>& v1, const VecOf<T>& w1, const T& r1, const VecOf<T>& v2,
+                           const VecOf<T>& w2, const T& r2, const T& overlap, const VecOf<T>& n) {
+  const T alpha = (r1 + r2) / (r1 + r2 - overlap);
+  return (v2 - v1) * alpha + num::cross(w2, VecOf<T>(-r2 * n)) - num::cross(w1, VecOf<T>(r1 * n));
 }
 
 // v_rel is the ratcheting-free relative velocity, dv = v2 - v1 the plain one: YADE 2023.02a's HM
-// dashpot takes n . dv (tests/solver/laws/README.md, found by the YADE oracle).
-inline void fill_kinematics(ContactInput& in, const ContactState& s, const Vec3& v_rel, const Vec3& dv,
-                            const Vec3& w1, const Vec3& w2, double dt) {
-  if (in_contact(s)) {
-    in.tilt_axis = s.normal.cross(in.normal);
-    in.twist_axis = (0.5 * dt * s.normal.dot(w1 + w2)) * s.normal;
-  }
-  in.normal_velocity = in.normal.dot(dv);
-  in.tangential_velocity = v_rel - in.normal.dot(v_rel) * in.normal;
-  in.shear_increment = in.tangential_velocity * dt;
+// dashpot takes n . dv (tests/solver/laws/README.md, found by the YADE oracle). old_normal is the
+// contact's normal of the previous step, zero for a new contact (which has no frame to rotate from).
+template <class T>
+[[gnu::always_inline]] inline void fill_kinematics(ContactInputOf<T>& in, const VecOf<T>& old_normal, const VecOf<T>& v_rel, const VecOf<T>& dv,
+                     const VecOf<T>& w1, const VecOf<T>& w2, double dt) {
+  const auto touched = num::squared_norm(old_normal) > 0;
+  in.tilt_axis = num::select(touched, num::cross(old_normal, in.normal), zero_vector<T>());
+  in.twist_axis = num::select(touched, VecOf<T>(T(0.5 * dt * num::dot(old_normal, VecOf<T>(w1 + w2))) * old_normal),
+                              zero_vector<T>());
+  in.normal_velocity = num::dot(in.normal, dv);
+  in.tangential_velocity = v_rel - num::dot(in.normal, v_rel) * in.normal;
+  in.shear_increment = in.tangential_velocity * T(dt);
 }
 
-inline double reduced_mass(double inverse_mass1, double inverse_mass2) {
-  const double sum = inverse_mass1 + inverse_mass2;
-  return sum > 0 ? 1.0 / sum : 0.0;
+template <class T>
+[[gnu::always_inline]] inline T reduced_mass(const T& inverse_mass1, const T& inverse_mass2) {
+  const T sum = inverse_mass1 + inverse_mass2;
+  return num::select(sum > 0, T(1.0 / sum), T(0));
+}
+
+// Lane l of a pack of contacts takes its numbers from entry at(l) of an array.
+template <class F>
+[[gnu::always_inline]] inline Pack pack_of(F&& at) {
+  return Pack([&](auto l) { return static_cast<double>(at(static_cast<std::size_t>(l))); });
+}
+template <class F>
+[[gnu::always_inline]] inline V3<Pack> pack3_of(F&& at) {
+  return {pack_of([&](std::size_t l) { return at(l).x(); }), pack_of([&](std::size_t l) { return at(l).y(); }),
+          pack_of([&](std::size_t l) { return at(l).z(); })};
+}
+[[gnu::always_inline]] inline Vec3 lane(const V3<Pack>& v, std::size_t l) { return {v.x[l], v.y[l], v.z[l]}; }
+
+// Every field of PairConstants with its field in the pack form, for code that copies all of them.
+template <class F>
+[[gnu::always_inline]] inline void each_constant(F&& f) {
+  using C = PairConstants;
+  using P = PairConstantsOf<Pack>;
+  f(&C::e_star, &P::e_star), f(&C::g_star, &P::g_star), f(&C::kso, &P::kso), f(&C::kno, &P::kno);
+  f(&C::r0, &P::r0), f(&C::mu0, &P::mu0), f(&C::c1, &P::c1), f(&C::c2, &P::c2);
+  f(&C::sigma_max, &P::sigma_max), f(&C::beta, &P::beta), f(&C::damping_n, &P::damping_n);
+  f(&C::damping_s, &P::damping_s);
+}
+
+// The constants of the pairs of types type[0..pack_width): one load each where all share a type,
+// as the pairs of one material usually do.
+[[gnu::always_inline]] inline PairConstantsOf<Pack> constants_of(std::span<const PairConstants> table, const std::uint32_t* type) {
+  PairConstantsOf<Pack> c;
+  bool one_type = true;
+  for (std::size_t l = 1; l < pack_width; ++l) one_type &= type[l] == type[0];
+  each_constant([&](double PairConstants::*from, Pack PairConstantsOf<Pack>::*to) {
+    c.*to = one_type ? Pack(table[type[0]].*from) : pack_of([&](std::size_t l) { return table[type[l]].*from; });
+  });
+  return c;
 }
 
 }  // namespace detail
@@ -158,49 +197,77 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
           hits[found] = static_cast<std::uint32_t>(p);
           found += (pl.touching[p] != 0) | ((s.position[j] - s.position[i]).squaredNorm() <= reach * reach * (1 + 1e-9));
         }
-        for (std::size_t h = 0; h < found; ++h) {
-          const std::size_t p = hits[h];
-          const std::uint32_t i = pl.first[p], j = pl.second[p];
-          if (i != row) move_to_row(i);
-          const Vec3 d = s.position[j] - s.position[i];
-          const double r1 = s.radius[i], r2 = s.radius[j];
-          ContactState& st = pl.state[p];
-          const double dist = std::sqrt(d.squaredNorm());
-          const double overlap = r1 + r2 - dist;
-          if (overlap < 0) {
-            if (in_contact(st)) {  // YADE erases the interaction and its history
-              st = ContactState{};
-              detail::clear_slot(pl, p);
-            }
-            pl.touching[p] = 0;
-            continue;
+        // The touching pairs go through the law pack_width at a time, one per lane; a last pack
+        // short of pairs repeats its last pair in the spare lanes and drops what they give.
+        for (std::size_t h0 = 0; h0 < found; h0 += pack_width) {
+          const std::size_t k = std::min(pack_width, found - h0);
+          std::uint32_t P[pack_width], I[pack_width], J[pack_width], type[pack_width];
+          for (std::size_t l = 0; l < pack_width; ++l) {
+            P[l] = hits[h0 + std::min(l, k - 1)];
+            I[l] = pl.first[P[l]];
+            J[l] = pl.second[P[l]];
+            type[l] = pl.type[P[l]];
           }
+          const auto of_i = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[I[l]]; }); };
+          const auto of_j = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[J[l]]; }); };
+          const auto state = [&](std::size_t l) -> const ContactState& { return pl.state[P[l]]; };
+          const Pack r1 = detail::pack_of([&](std::size_t l) { return s.radius[I[l]]; });
+          const Pack r2 = detail::pack_of([&](std::size_t l) { return s.radius[J[l]]; });
+          const V3<Pack> d = of_j(s.position) - of_i(s.position);
+          const Pack dist = num::sqrt(num::squared_norm(d));
+          ContactInputOf<Pack> in;
+          in.overlap = r1 + r2 - dist;
+          in.normal = d / dist;
+          ContactStateOf<Pack> st;
+          st.shear_force = detail::pack3_of([&](std::size_t l) -> const Vec3& { return state(l).shear_force; });
+          st.normal = detail::pack3_of([&](std::size_t l) -> const Vec3& { return state(l).normal; });
+          st.radius = detail::pack_of([&](std::size_t l) { return state(l).radius; });
+          st.mu = detail::pack_of([&](std::size_t l) { return state(l).mu; });
+          st.yielding = detail::pack_of([&](std::size_t l) { return state(l).yielding; }) != 0;
+          st.sliding = detail::pack_of([&](std::size_t l) { return state(l).sliding; }) != 0;
           // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new
           // contact, yielding exactly at sigma_max) then fall the same way.
-          ContactInput in;
-          in.overlap = overlap;
-          in.normal = d / dist;
-          const Vec3 v_rel = detail::incident_velocity(s.velocity[i], s.angular_velocity[i], r1, s.velocity[j],
-                                                       s.angular_velocity[j], r2, in.overlap, in.normal);
-          detail::fill_kinematics(in, st, v_rel, s.velocity[j] - s.velocity[i], s.angular_velocity[i],
-                                  s.angular_velocity[j], ctx.dt);
-          in.reduced_mass = detail::reduced_mass(s.inverse_mass[i], s.inverse_mass[j]);
-          const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
-          st.normal = in.normal;
-          const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
-          const Vec3 nf = in.normal.cross(f);
-          const Vec3 torque_second = (r2 - 0.5 * in.overlap) * nf;
-          pl.force[p] = f;
-          pl.torque_second[p] = torque_second;
-          if (by_second) {
-            pl.force_by_second[pl.second_slot[p]] = f;
-            pl.torque_by_second[pl.second_slot[p]] = torque_second;
+          const V3<Pack> v1 = of_i(s.velocity), v2 = of_j(s.velocity);
+          const V3<Pack> w1 = of_i(s.angular_velocity), w2 = of_j(s.angular_velocity);
+          const V3<Pack> v_rel = detail::incident_velocity(v1, w1, r1, v2, w2, r2, in.overlap, in.normal);
+          detail::fill_kinematics(in, st.normal, v_rel, v2 - v1, w1, w2, ctx.dt);
+          in.reduced_mass = detail::reduced_mass(detail::pack_of([&](std::size_t l) { return s.inverse_mass[I[l]]; }),
+                                                 detail::pack_of([&](std::size_t l) { return s.inverse_mass[J[l]]; }));
+          const ContactOutputOf<Pack> out = Law::evaluate(detail::constants_of(ctx.constants, type), in, st, params_);
+          const V3<Pack> f = -(out.normal_force * in.normal + out.shear_force);
+          const V3<Pack> nf = num::cross(in.normal, f);
+          const V3<Pack> torque_first = (r1 - 0.5 * in.overlap) * nf, torque_second = (r2 - 0.5 * in.overlap) * nf;
+          for (std::size_t l = 0; l < k; ++l) {
+            const std::size_t p = P[l];
+            if (I[l] != row) move_to_row(I[l]);
+            ContactState& kept = pl.state[p];
+            if (in.overlap[l] < 0) {
+              if (in_contact(kept)) {  // YADE erases the interaction and its history
+                kept = ContactState{};
+                detail::clear_slot(pl, p);
+              }
+              pl.touching[p] = 0;
+              continue;
+            }
+            kept.shear_force = detail::lane(st.shear_force, l);
+            kept.normal = detail::lane(in.normal, l);
+            kept.radius = st.radius[l];
+            kept.mu = st.mu[l];
+            kept.yielding = st.yielding[l];
+            kept.sliding = st.sliding[l];
+            const Vec3 fl = detail::lane(f, l), tl = detail::lane(torque_second, l);
+            pl.force[p] = fl;
+            pl.torque_second[p] = tl;
+            if (by_second) {
+              pl.force_by_second[pl.second_slot[p]] = fl;
+              pl.torque_by_second[pl.second_slot[p]] = tl;
+            }
+            pl.normal_force[p] = out.normal_force[l];
+            pl.normal_stiffness[p] = out.kn[l];
+            pl.touching[p] = 1;
+            row_force += fl;
+            row_torque += detail::lane(torque_first, l);
           }
-          pl.normal_force[p] = out.normal_force;
-          pl.normal_stiffness[p] = out.kn;
-          pl.touching[p] = 1;
-          row_force += f;
-          row_torque += (r1 - 0.5 * in.overlap) * nf;
         }
       }
       move_to_row(pl.first[end - 1] + 1);
@@ -236,7 +303,8 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
       const Vec3 v_rel = detail::incident_velocity(wall_velocity, Vec3::Zero(), hertzian_wall_factor * r,
                                                    s.velocity[k], s.angular_velocity[k], r, in.overlap,
                                                    in.normal);
-      detail::fill_kinematics(in, st, v_rel, s.velocity[k] - wall_velocity, Vec3::Zero(), s.angular_velocity[k], ctx.dt);
+      detail::fill_kinematics(in, st.normal, v_rel, Vec3(s.velocity[k] - wall_velocity), Vec3::Zero(),
+                              s.angular_velocity[k], ctx.dt);
       in.reduced_mass = detail::reduced_mass(0.0, s.inverse_mass[k]);
       const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
       st.normal = in.normal;

@@ -17,7 +17,8 @@
 namespace ballast::dem {
 
 // Suhr & Six (2016); c1 = c2 = 0 gives constant friction.
-inline double stress_dependent_friction(double mu0, double c1, double c2, double mean_pressure) {
+template <class T>
+[[gnu::always_inline]] inline T stress_dependent_friction(const T& mu0, const T& c1, const T& c2, const T& mean_pressure) {
   return mu0 + c1 / (1.0 + c2 * mean_pressure);
 }
 
@@ -33,49 +34,51 @@ struct ConicalDamage {
   // constant friction. Throws ConfigError for a pair YADE refuses.
   static PairConstants combine(const Material& a, const Material& b, double r0, const Params& p);
 
-  static ContactOutput evaluate(const PairConstants& c, const ContactInput& in, ContactState& s,
-                                const Params&) {
-    ContactOutput out;
-    if (in.overlap < 0) {  // YADE erases the interaction: a later contact starts undamaged
-      s = ContactState{};
-      return out;
-    }
-    if (s.radius == 0) s.radius = c.r0;
-    double elastic = in.overlap - (s.radius - c.r0) * c.beta;
+  template <class T>
+  [[gnu::always_inline]] static ContactOutputOf<T> evaluate(const PairConstantsOf<T>& c, const ContactInputOf<T>& in, ContactStateOf<T>& s,
+                                     const Params&) {
+    ContactOutputOf<T> out;
+    T radius = num::select(s.radius == 0, c.r0, s.radius);
+    T elastic = in.overlap - (radius - c.r0) * c.beta;
     // Inside the permanent overlap the contact carries nothing but keeps its shear history and
-    // flags untouched (YADE returns before updating them).
-    if (elastic < 0) return out;
+    // flags untouched (YADE returns before updating them). Apart, YADE erases the interaction: a
+    // later contact starts undamaged (the force loops end such contacts before they get here).
+    const auto apart = in.overlap < 0;
+    const auto loaded = elastic >= 0 && !apart;
 
-    s.yielding = false;
-    if (c.sigma_max > 0 &&
-        2.0 * c.e_star / std::numbers::pi * std::sqrt(elastic / s.radius) > c.sigma_max) {
-      s.yielding = true;
-      // The radius that puts the Hertz peak pressure exactly on sigma_max at this total overlap:
-      // delta_e = h R with h = (pi sigma_max / (2 E*))^2 and delta_e = delta - (R - R0) beta.
-      // (Grouped as YADE does, so that steps sitting exactly on sigma_max round the same way.)
-      const double root_h = std::numbers::pi * c.sigma_max / 2.0 / c.e_star;
-      s.radius = (in.overlap + c.r0 * c.beta) / (root_h * root_h + c.beta);
-      elastic = in.overlap - (s.radius - c.r0) * c.beta;
-    }
+    const auto yielding = c.sigma_max > 0 && 2.0 * c.e_star / std::numbers::pi * num::sqrt(T(elastic / radius)) > c.sigma_max;
+    // The radius that puts the Hertz peak pressure exactly on sigma_max at this total overlap:
+    // delta_e = h R with h = (pi sigma_max / (2 E*))^2 and delta_e = delta - (R - R0) beta.
+    // (Grouped as YADE does, so that steps sitting exactly on sigma_max round the same way.)
+    const T root_h = std::numbers::pi * c.sigma_max / 2.0 / c.e_star;
+    radius = num::select(yielding, T((in.overlap + c.r0 * c.beta) / (root_h * root_h + c.beta)), radius);
+    elastic = num::select(yielding, T(in.overlap - (radius - c.r0) * c.beta), elastic);
 
-    const double contact_radius = std::sqrt(s.radius * elastic);
+    const T contact_radius = num::sqrt(T(radius * elastic));
     out.kn = 4.0 / 3.0 * c.e_star * contact_radius;  // secant, as YADE stores it
     out.normal_force = out.kn * elastic;
     out.ks = 8.0 * c.g_star * contact_radius;
 
-    Vec3 shear = rotate_into_new_frame(s.shear_force, in) - out.ks * in.shear_increment;
-    if (c.c1 == 0) {
-      s.mu = c.mu0;  // what the formula gives, without its two divisions
-    } else {
-      const double mean_pressure =
-          out.normal_force > 0 ? out.normal_force / (std::numbers::pi * s.radius * elastic) : 0.0;
-      s.mu = stress_dependent_friction(c.mu0, c.c1, c.c2, mean_pressure);
-    }
-    const double cap = out.normal_force * s.mu;
-    s.sliding = shear.squaredNorm() > cap * cap;
-    if (s.sliding) shear *= cap / shear.norm();
-    s.shear_force = shear;
-    out.shear_force = shear;
+    VecOf<T> shear = rotate_into_new_frame(s.shear_force, in) - out.ks * in.shear_increment;
+    // With c1 = 0 the formula gives mu0 exactly (mu0 + 0).
+    const T mean_pressure =
+        num::select(out.normal_force > 0, T(out.normal_force / (std::numbers::pi * radius * elastic)), T(0));
+    const T mu = stress_dependent_friction(c.mu0, c.c1, c.c2, mean_pressure);
+    const T cap = out.normal_force * mu;
+    const T shear2 = num::squared_norm(shear);
+    const auto sliding = shear2 > cap * cap;
+    shear = num::select(sliding, VecOf<T>(shear * T(cap / num::sqrt(shear2))), shear);
+
+    s.radius = num::select(loaded, radius, s.radius);
+    s.yielding = num::select(loaded, yielding, s.yielding);
+    s.mu = num::select(loaded, mu, s.mu);
+    s.sliding = num::select(loaded, sliding, s.sliding);
+    s.shear_force = num::select(loaded, shear, s.shear_force);
+    out.normal_force = num::select(loaded, out.normal_force, T(0));
+    out.shear_force = num::select(loaded, shear, zero_vector<T>());
+    out.kn = num::select(loaded, out.kn, T(0));
+    out.ks = num::select(loaded, out.ks, T(0));
+    forget_where(apart, s);
     return out;
   }
 };

@@ -27,34 +27,33 @@ struct HertzMindlin {
   static Params parse(const nlohmann::json& j, const std::string& where);
   static PairConstants combine(const Material& a, const Material& b, double r0, const Params& p);
 
-  static ContactOutput evaluate(const PairConstants& c, const ContactInput& in, ContactState& s,
-                                const Params& p) {
-    ContactOutput out;
-    const double root = std::sqrt(in.overlap);
-    const double elastic = c.kno * in.overlap * root;
+  template <class T>
+  [[gnu::always_inline]] static ContactOutputOf<T> evaluate(const PairConstantsOf<T>& c, const ContactInputOf<T>& in, ContactStateOf<T>& s,
+                                     const Params& p) {
+    ContactOutputOf<T> out;
+    const T root = num::sqrt(in.overlap);
+    const T elastic = c.kno * in.overlap * root;
     out.kn = 1.5 * c.kno * root;  // tangent stiffness, as YADE stores it
     out.ks = c.kso * root;
-    double cn = 0, cs = 0;
+    T cn = 0, cs = 0;
     if (p.restitution) {
-      cn = c.damping_n * std::sqrt(in.reduced_mass) * std::sqrt(root);
+      cn = c.damping_n * num::sqrt(in.reduced_mass) * num::sqrt(root);
       cs = cn;
-    } else if (c.damping_n != 0 || c.damping_s != 0) {
-      cn = c.damping_n * 2.0 * std::sqrt(in.reduced_mass * out.kn);
-      cs = c.damping_s * 2.0 * std::sqrt(in.reduced_mass * out.ks);
-    }
-    Vec3 shear = rotate_into_new_frame(s.shear_force, in) - out.ks * in.shear_increment;
-    // No attraction: the dashpot may at most cancel the elastic force.
-    out.normal_force = std::max(elastic - cn * in.normal_velocity, 0.0);
-    s.mu = c.mu0;
-    const double cap = out.normal_force * c.mu0;
-    const double shear2 = shear.squaredNorm();
-    s.sliding = shear2 > cap * cap;
-    if (s.sliding) {
-      shear *= cap / std::sqrt(shear2);
-      out.shear_force = shear;  // a sliding contact is not damped in shear
     } else {
-      out.shear_force = shear - cs * in.tangential_velocity;
+      const auto damped = c.damping_n != 0 || c.damping_s != 0;
+      cn = num::select(damped, c.damping_n * 2.0 * num::sqrt(in.reduced_mass * out.kn), T(0));
+      cs = num::select(damped, c.damping_s * 2.0 * num::sqrt(in.reduced_mass * out.ks), T(0));
     }
+    VecOf<T> shear = rotate_into_new_frame(s.shear_force, in) - out.ks * in.shear_increment;
+    // No attraction: the dashpot may at most cancel the elastic force.
+    out.normal_force = num::at_least_zero(T(elastic - cn * in.normal_velocity));
+    s.mu = c.mu0;
+    const T cap = out.normal_force * c.mu0;
+    const T shear2 = num::squared_norm(shear);
+    s.sliding = shear2 > cap * cap;
+    shear = num::select(s.sliding, VecOf<T>(shear * T(cap / num::sqrt(shear2))), shear);
+    // A sliding contact is not damped in shear.
+    out.shear_force = num::select(s.sliding, shear, VecOf<T>(shear - cs * in.tangential_velocity));
     s.shear_force = shear;
     return out;
   }

@@ -119,6 +119,29 @@ template <class F>
   return c;
 }
 
+// The histories of pairs P[0..pack_width) as a pack, and lane l of one back into pair p's history
+// with the normal of this step (the rolling moment is a modifier's, left alone).
+[[gnu::always_inline]] inline ContactStateOf<Pack> state_pack(const PairList& pl, const std::uint32_t* P) {
+  const auto state = [&](std::size_t l) -> const ContactState& { return pl.state[P[l]]; };
+  ContactStateOf<Pack> st;
+  st.shear_force = pack3_of([&](std::size_t l) -> const Vec3& { return state(l).shear_force; });
+  st.normal = pack3_of([&](std::size_t l) -> const Vec3& { return state(l).normal; });
+  st.radius = pack_of([&](std::size_t l) { return state(l).radius; });
+  st.mu = pack_of([&](std::size_t l) { return state(l).mu; });
+  st.yielding = pack_of([&](std::size_t l) { return state(l).yielding; }) != 0;
+  st.sliding = pack_of([&](std::size_t l) { return state(l).sliding; }) != 0;
+  return st;
+}
+[[gnu::always_inline]] inline void keep_lane(ContactState& kept, const ContactStateOf<Pack>& st, const V3<Pack>& normal,
+                                             std::size_t l) {
+  kept.shear_force = lane(st.shear_force, l);
+  kept.normal = lane(normal, l);
+  kept.radius = st.radius[l];
+  kept.mu = st.mu[l];
+  kept.yielding = st.yielding[l];
+  kept.sliding = st.sliding[l];
+}
+
 }  // namespace detail
 
 template <class Law>
@@ -210,7 +233,6 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
           }
           const auto of_i = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[I[l]]; }); };
           const auto of_j = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[J[l]]; }); };
-          const auto state = [&](std::size_t l) -> const ContactState& { return pl.state[P[l]]; };
           const Pack r1 = detail::pack_of([&](std::size_t l) { return s.radius[I[l]]; });
           const Pack r2 = detail::pack_of([&](std::size_t l) { return s.radius[J[l]]; });
           const V3<Pack> d = of_j(s.position) - of_i(s.position);
@@ -218,13 +240,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
           ContactInputOf<Pack> in;
           in.overlap = r1 + r2 - dist;
           in.normal = d / dist;
-          ContactStateOf<Pack> st;
-          st.shear_force = detail::pack3_of([&](std::size_t l) -> const Vec3& { return state(l).shear_force; });
-          st.normal = detail::pack3_of([&](std::size_t l) -> const Vec3& { return state(l).normal; });
-          st.radius = detail::pack_of([&](std::size_t l) { return state(l).radius; });
-          st.mu = detail::pack_of([&](std::size_t l) { return state(l).mu; });
-          st.yielding = detail::pack_of([&](std::size_t l) { return state(l).yielding; }) != 0;
-          st.sliding = detail::pack_of([&](std::size_t l) { return state(l).sliding; }) != 0;
+          ContactStateOf<Pack> st = detail::state_pack(pl, P);
           // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new
           // contact, yielding exactly at sigma_max) then fall the same way.
           const V3<Pack> v1 = of_i(s.velocity), v2 = of_j(s.velocity);
@@ -249,12 +265,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
               pl.touching[p] = 0;
               continue;
             }
-            kept.shear_force = detail::lane(st.shear_force, l);
-            kept.normal = detail::lane(in.normal, l);
-            kept.radius = st.radius[l];
-            kept.mu = st.mu[l];
-            kept.yielding = st.yielding[l];
-            kept.sliding = st.sliding[l];
+            detail::keep_lane(kept, st, in.normal, l);
             const Vec3 fl = detail::lane(f, l), tl = detail::lane(torque_second, l);
             pl.force[p] = fl;
             pl.torque_second[p] = tl;
@@ -281,38 +292,68 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
   const auto n = static_cast<std::ptrdiff_t>(pl.size());
   // Every listed wall pair computes its gap (no cheap test rejects it, as for sphere pairs), so the
   // pass is body-sized work. On one thread, dem-bench's 2-thread run spent 5 % of its time in it with
-  // the second thread waiting.
+  // the second thread waiting. The gaps are found pair by pair; the touching pairs then go through
+  // the law a pack at a time, as in the sphere pass.
   for_shares(n, n >= parallel_thresholds().bodies, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-    for (std::ptrdiff_t p = begin; p < end; ++p) {
-      const PlacedWall& w = ctx.walls[pl.first[p]];
-      const std::uint32_t k = pl.second[p];
-      ContactState& st = pl.state[p];
-      const double r = s.radius[k];
-      const WallGap gap = wall_gap(w, s.position[k], r);
-      if (!gap.valid || gap.overlap < 0) {
-        if (in_contact(st)) {  // the contact ends, and its history with it
-          st = ContactState{};
-          detail::clear_slot(pl, p);
+    constexpr std::size_t block = 256;
+    std::uint32_t hits[block];
+    double overlap[block], distance[block];
+    Vec3 normal[block], wall_velocity[block];
+    for (std::ptrdiff_t b = begin; b < end; b += block) {
+      const std::ptrdiff_t e = std::min<std::ptrdiff_t>(end, b + block);
+      std::size_t found = 0;
+      for (std::ptrdiff_t p = b; p < e; ++p) {
+        const PlacedWall& w = ctx.walls[pl.first[p]];
+        const std::uint32_t k = pl.second[p];
+        const WallGap gap = wall_gap(w, s.position[k], s.radius[k]);
+        if (!gap.valid || gap.overlap < 0) {
+          ContactState& st = pl.state[p];
+          if (in_contact(st)) {  // the contact ends, and its history with it
+            st = ContactState{};
+            detail::clear_slot(pl, p);
+          }
+          continue;
         }
-        continue;
+        hits[found] = static_cast<std::uint32_t>(p);
+        overlap[found] = gap.overlap;
+        distance[found] = gap.distance;
+        normal[found] = gap.normal;
+        wall_velocity[found] = wall_velocity_at(w, s.position[k] - gap.distance * gap.normal);
+        ++found;
       }
-      ContactInput in;
-      in.overlap = gap.overlap;
-      in.normal = gap.normal;
-      const Vec3 wall_velocity = wall_velocity_at(w, s.position[k] - gap.distance * gap.normal);
-      const Vec3 v_rel = detail::incident_velocity(wall_velocity, Vec3::Zero(), hertzian_wall_factor * r,
-                                                   s.velocity[k], s.angular_velocity[k], r, in.overlap,
-                                                   in.normal);
-      detail::fill_kinematics(in, st.normal, v_rel, Vec3(s.velocity[k] - wall_velocity), Vec3::Zero(),
-                              s.angular_velocity[k], ctx.dt);
-      in.reduced_mass = detail::reduced_mass(0.0, s.inverse_mass[k]);
-      const ContactOutput out = Law::evaluate(ctx.constants[pl.type[p]], in, st, params_);
-      st.normal = in.normal;
-      const Vec3 f = -(out.normal_force * in.normal + out.shear_force);
-      pl.force[p] = f;
-      pl.torque_second[p] = gap.distance * in.normal.cross(f);
-      pl.normal_force[p] = out.normal_force;
-      pl.normal_stiffness[p] = out.kn;
+      for (std::size_t h0 = 0; h0 < found; h0 += pack_width) {
+        const std::size_t k = std::min(pack_width, found - h0);
+        std::uint32_t H[pack_width], P[pack_width], K[pack_width], type[pack_width];
+        for (std::size_t l = 0; l < pack_width; ++l) {
+          H[l] = static_cast<std::uint32_t>(h0 + std::min(l, k - 1));
+          P[l] = hits[H[l]];
+          K[l] = pl.second[P[l]];
+          type[l] = pl.type[P[l]];
+        }
+        const auto of_k = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[K[l]]; }); };
+        const auto of_hit = [&](const Vec3* a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[H[l]]; }); };
+        ContactInputOf<Pack> in;
+        in.overlap = detail::pack_of([&](std::size_t l) { return overlap[H[l]]; });
+        in.normal = of_hit(normal);
+        const Pack r = detail::pack_of([&](std::size_t l) { return s.radius[K[l]]; });
+        const V3<Pack> v = of_k(s.velocity), w = of_k(s.angular_velocity), wall_v = of_hit(wall_velocity);
+        ContactStateOf<Pack> st = detail::state_pack(pl, P);
+        const V3<Pack> v_rel = detail::incident_velocity(wall_v, zero_vector<Pack>(), Pack(hertzian_wall_factor * r), v,
+                                                         w, r, in.overlap, in.normal);
+        detail::fill_kinematics(in, st.normal, v_rel, v - wall_v, zero_vector<Pack>(), w, ctx.dt);
+        in.reduced_mass = detail::reduced_mass(Pack(0.0), detail::pack_of([&](std::size_t l) { return s.inverse_mass[K[l]]; }));
+        const ContactOutputOf<Pack> out = Law::evaluate(detail::constants_of(ctx.constants, type), in, st, params_);
+        const V3<Pack> f = -(out.normal_force * in.normal + out.shear_force);
+        const V3<Pack> torque = detail::pack_of([&](std::size_t l) { return distance[H[l]]; }) * num::cross(in.normal, f);
+        for (std::size_t l = 0; l < k; ++l) {
+          const std::size_t p = P[l];
+          detail::keep_lane(pl.state[p], st, in.normal, l);
+          pl.force[p] = detail::lane(f, l);
+          pl.torque_second[p] = detail::lane(torque, l);
+          pl.normal_force[p] = out.normal_force[l];
+          pl.normal_stiffness[p] = out.kn[l];
+        }
+      }
     }
   });
 }

@@ -59,7 +59,7 @@ using ContactState = ContactStateOf<double>;
 
 // The history of the contacts where `ended` holds is dropped (YADE erases the interaction).
 template <class T>
-[[gnu::always_inline]] inline void forget_where(const MaskOf<T>& ended, ContactStateOf<T>& s) {
+inline void forget_where(const MaskOf<T>& ended, ContactStateOf<T>& s) {
   const ContactStateOf<T> none;
   s.shear_force = num::select(ended, none.shear_force, s.shear_force);
   s.normal = num::select(ended, none.normal, s.normal);
@@ -86,7 +86,7 @@ using ContactInput = ContactInputOf<double>;
 
 // YADE's ScGeom::rotate: carries a stored shear vector into the new contact frame.
 template <class V, class T>
-[[gnu::always_inline]] inline V rotate_into_new_frame(const V& fs, const ContactInputOf<T>& in) {
+inline V rotate_into_new_frame(const V& fs, const ContactInputOf<T>& in) {
   const V r = fs - num::cross(fs, in.tilt_axis);
   return r - num::cross(r, in.twist_axis);
 }

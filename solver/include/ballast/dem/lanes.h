@@ -22,14 +22,14 @@ inline constexpr std::size_t pack_width = Pack::size();
 template <class T>
 struct V3 {
   T x{}, y{}, z{};
-  [[gnu::always_inline]] friend V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-  [[gnu::always_inline]] friend V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-  [[gnu::always_inline]] friend V3 operator-(const V3& a) { return {-a.x, -a.y, -a.z}; }
-  [[gnu::always_inline]] friend V3 operator*(const T& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
-  [[gnu::always_inline]] friend V3 operator*(const V3& a, const T& s) { return {a.x * s, a.y * s, a.z * s}; }
-  [[gnu::always_inline]] friend V3 operator/(const V3& a, const T& s) { return {a.x / s, a.y / s, a.z / s}; }
-  [[gnu::always_inline]] V3& operator+=(const V3& b) { return *this = *this + b; }
-  [[gnu::always_inline]] V3& operator*=(const T& s) { return *this = *this * s; }
+  friend V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  friend V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+  friend V3 operator-(const V3& a) { return {-a.x, -a.y, -a.z}; }
+  friend V3 operator*(const T& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+  friend V3 operator*(const V3& a, const T& s) { return {a.x * s, a.y * s, a.z * s}; }
+  friend V3 operator/(const V3& a, const T& s) { return {a.x / s, a.y / s, a.z / s}; }
+  V3& operator+=(const V3& b) { return *this = *this + b; }
+  V3& operator*=(const T& s) { return *this = *this * s; }
 };
 
 // The vector type of a contact's numbers: Eigen's for one contact, V3 for a pack of them.
@@ -40,55 +40,55 @@ template <class T>
 using MaskOf = std::conditional_t<std::is_same_v<T, double>, bool, typename Pack::mask_type>;
 
 template <class T>
-[[gnu::always_inline]] inline VecOf<T> zero_vector() {
+inline VecOf<T> zero_vector() {
   if constexpr (std::is_same_v<T, double>) return Eigen::Vector3d::Zero();
   else return {};
 }
 
 namespace num {
 
-[[gnu::always_inline]] inline double sqrt(double x) { return std::sqrt(x); }
+inline double sqrt(double x) { return std::sqrt(x); }
 // GCC 12's AVX-512 square root starts from _mm512_undefined_pd(), which its own -Wuninitialized
 // then reports (GCC bug 105593, fixed in GCC 13); the warning is silenced here and only here.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-[[gnu::always_inline]] inline Pack sqrt(const Pack& x) { return std::experimental::sqrt(x); }
+inline Pack sqrt(const Pack& x) { return std::experimental::sqrt(x); }
 #pragma GCC diagnostic pop
 
-[[gnu::always_inline]] inline double select(bool m, double a, double b) { return m ? a : b; }
-[[gnu::always_inline]] inline Pack select(const Pack::mask_type& m, const Pack& a, const Pack& b) {
+inline double select(bool m, double a, double b) { return m ? a : b; }
+inline Pack select(const Pack::mask_type& m, const Pack& a, const Pack& b) {
   Pack r = b;
   std::experimental::where(m, r) = a;
   return r;
 }
-[[gnu::always_inline]] inline Eigen::Vector3d select(bool m, const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return m ? a : b; }
-[[gnu::always_inline]] inline V3<Pack> select(const Pack::mask_type& m, const V3<Pack>& a, const V3<Pack>& b) {
+inline Eigen::Vector3d select(bool m, const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return m ? a : b; }
+inline V3<Pack> select(const Pack::mask_type& m, const V3<Pack>& a, const V3<Pack>& b) {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
-[[gnu::always_inline]] inline bool select(bool m, bool a, bool b) { return m ? a : b; }
-[[gnu::always_inline]] inline Pack::mask_type select(const Pack::mask_type& m, const Pack::mask_type& a, const Pack::mask_type& b) {
+inline bool select(bool m, bool a, bool b) { return m ? a : b; }
+inline Pack::mask_type select(const Pack::mask_type& m, const Pack::mask_type& a, const Pack::mask_type& b) {
   return (m && a) || (!m && b);
 }
 
 // std::max(x, 0.0), with its answer for -0: x unless x < 0.
 template <class T>
-[[gnu::always_inline]] inline T at_least_zero(const T& x) {
+inline T at_least_zero(const T& x) {
   return select(x < 0.0, T(0.0), x);
 }
 
-[[gnu::always_inline]] inline double dot(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.dot(b); }
+inline double dot(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.dot(b); }
 template <class T>
-[[gnu::always_inline]] inline T dot(const V3<T>& a, const V3<T>& b) {
+inline T dot(const V3<T>& a, const V3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-[[gnu::always_inline]] inline Eigen::Vector3d cross(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.cross(b); }
+inline Eigen::Vector3d cross(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.cross(b); }
 template <class T>
-[[gnu::always_inline]] inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
+inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class V>
-[[gnu::always_inline]] inline auto squared_norm(const V& a) {
+inline auto squared_norm(const V& a) {
   return dot(a, a);
 }
 

@@ -57,8 +57,8 @@ inline void clear_slot(PairList& pl, std::size_t p) {
 
 // Relative velocity of body 2 with respect to body 1 (ScGeom::getIncidentVel, avoidGranularRatcheting).
 template <class T>
-[[gnu::always_inline]] inline VecOf<T> incident_velocity(const VecOf<T>& v1, const VecOf<T>& w1, const T& r1, const VecOf<T>& v2,
-                           const VecOf<T>& w2, const T& r2, const T& overlap, const VecOf<T>& n) {
+inline VecOf<T> incident_velocity(const VecOf<T>& v1, const VecOf<T>& w1, const T& r1, const VecOf<T>& v2,
+                                  const VecOf<T>& w2, const T& r2, const T& overlap, const VecOf<T>& n) {
   const T alpha = (r1 + r2) / (r1 + r2 - overlap);
   return (v2 - v1) * alpha + num::cross(w2, VecOf<T>(-r2 * n)) - num::cross(w1, VecOf<T>(r1 * n));
 }
@@ -67,8 +67,8 @@ template <class T>
 // dashpot takes n . dv (tests/solver/laws/README.md, found by the YADE oracle). old_normal is the
 // contact's normal of the previous step, zero for a new contact (which has no frame to rotate from).
 template <class T>
-[[gnu::always_inline]] inline void fill_kinematics(ContactInputOf<T>& in, const VecOf<T>& old_normal, const VecOf<T>& v_rel, const VecOf<T>& dv,
-                     const VecOf<T>& w1, const VecOf<T>& w2, double dt) {
+inline void fill_kinematics(ContactInputOf<T>& in, const VecOf<T>& old_normal, const VecOf<T>& v_rel,
+                            const VecOf<T>& dv, const VecOf<T>& w1, const VecOf<T>& w2, double dt) {
   const auto touched = num::squared_norm(old_normal) > 0;
   in.tilt_axis = num::select(touched, num::cross(old_normal, in.normal), zero_vector<T>());
   in.twist_axis = num::select(touched, VecOf<T>(T(0.5 * dt * num::dot(old_normal, VecOf<T>(w1 + w2))) * old_normal),
@@ -79,26 +79,33 @@ template <class T>
 }
 
 template <class T>
-[[gnu::always_inline]] inline T reduced_mass(const T& inverse_mass1, const T& inverse_mass2) {
+inline T reduced_mass(const T& inverse_mass1, const T& inverse_mass2) {
   const T sum = inverse_mass1 + inverse_mass2;
   return num::select(sum > 0, T(1.0 / sum), T(0));
 }
 
 // Lane l of a pack of contacts takes its numbers from entry at(l) of an array.
 template <class F>
-[[gnu::always_inline]] inline Pack pack_of(F&& at) {
+inline Pack pack_of(F&& at) {
   return Pack([&](auto l) { return static_cast<double>(at(static_cast<std::size_t>(l))); });
 }
 template <class F>
-[[gnu::always_inline]] inline V3<Pack> pack3_of(F&& at) {
+inline V3<Pack> pack3_of(F&& at) {
   return {pack_of([&](std::size_t l) { return at(l).x(); }), pack_of([&](std::size_t l) { return at(l).y(); }),
           pack_of([&](std::size_t l) { return at(l).z(); })};
 }
-[[gnu::always_inline]] inline Vec3 lane(const V3<Pack>& v, std::size_t l) { return {v.x[l], v.y[l], v.z[l]}; }
+inline Vec3 lane(const V3<Pack>& v, std::size_t l) { return {v.x[l], v.y[l], v.z[l]}; }
+// Lane l takes a[index[l]].
+inline Pack gather(const double* a, const std::uint32_t* index) {
+  return pack_of([&](std::size_t l) { return a[index[l]]; });
+}
+inline V3<Pack> gather(const Vec3* a, const std::uint32_t* index) {
+  return pack3_of([&](std::size_t l) -> const Vec3& { return a[index[l]]; });
+}
 
 // Every field of PairConstants with its field in the pack form, for code that copies all of them.
 template <class F>
-[[gnu::always_inline]] inline void each_constant(F&& f) {
+inline void each_constant(F&& f) {
   using C = PairConstants;
   using P = PairConstantsOf<Pack>;
   f(&C::e_star, &P::e_star), f(&C::g_star, &P::g_star), f(&C::kso, &P::kso), f(&C::kno, &P::kno);
@@ -109,7 +116,8 @@ template <class F>
 
 // The constants of the pairs of types type[0..pack_width): one load each where all share a type,
 // as the pairs of one material usually do.
-[[gnu::always_inline]] inline PairConstantsOf<Pack> constants_of(std::span<const PairConstants> table, const std::uint32_t* type) {
+inline PairConstantsOf<Pack> constants_of(std::span<const PairConstants> table,
+                                          const std::uint32_t* type) {
   PairConstantsOf<Pack> c;
   bool one_type = true;
   for (std::size_t l = 1; l < pack_width; ++l) one_type &= type[l] == type[0];
@@ -121,7 +129,7 @@ template <class F>
 
 // The histories of pairs P[0..pack_width) as a pack, and lane l of one back into pair p's history
 // with the normal of this step (the rolling moment is a modifier's, left alone).
-[[gnu::always_inline]] inline ContactStateOf<Pack> state_pack(const PairList& pl, const std::uint32_t* P) {
+inline ContactStateOf<Pack> state_pack(const PairList& pl, const std::uint32_t* P) {
   const auto state = [&](std::size_t l) -> const ContactState& { return pl.state[P[l]]; };
   ContactStateOf<Pack> st;
   st.shear_force = pack3_of([&](std::size_t l) -> const Vec3& { return state(l).shear_force; });
@@ -132,7 +140,7 @@ template <class F>
   st.sliding = pack_of([&](std::size_t l) { return state(l).sliding; }) != 0;
   return st;
 }
-[[gnu::always_inline]] inline void keep_lane(ContactState& kept, const ContactStateOf<Pack>& st, const V3<Pack>& normal,
+inline void keep_lane(ContactState& kept, const ContactStateOf<Pack>& st, const V3<Pack>& normal,
                                              std::size_t l) {
   kept.shear_force = lane(st.shear_force, l);
   kept.normal = lane(normal, l);
@@ -186,7 +194,10 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
   pl.row_force.resize(s.size());
   pl.row_torque.resize(s.size());
   const bool by_second = pl.second_slot.size() == n;  // a list made by hand may have no such order
-  on_team(static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs, [&](std::size_t t, std::size_t threads) {
+  // flatten: every helper of the pass inlines into it (GCC left the pack gathers as calls, which
+  // made the lanes no faster than one contact at a time).
+  const bool team = static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs;
+  on_team(team, [&](std::size_t t, std::size_t threads) __attribute__((flatten)) {
     const std::size_t begin = detail::thread_start(pl, t, threads), end = detail::thread_start(pl, t + 1, threads);
     if (begin < end) {
       // Rows are summed in list order; a row without a touching pair sums to zero. `row` is the
@@ -231,11 +242,8 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
             J[l] = pl.second[P[l]];
             type[l] = pl.type[P[l]];
           }
-          const auto of_i = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[I[l]]; }); };
-          const auto of_j = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[J[l]]; }); };
-          const Pack r1 = detail::pack_of([&](std::size_t l) { return s.radius[I[l]]; });
-          const Pack r2 = detail::pack_of([&](std::size_t l) { return s.radius[J[l]]; });
-          const V3<Pack> d = of_j(s.position) - of_i(s.position);
+          const Pack r1 = detail::gather(s.radius.data(), I), r2 = detail::gather(s.radius.data(), J);
+          const V3<Pack> d = detail::gather(s.position.data(), J) - detail::gather(s.position.data(), I);
           const Pack dist = num::sqrt(num::squared_norm(d));
           ContactInputOf<Pack> in;
           in.overlap = r1 + r2 - dist;
@@ -243,12 +251,13 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
           ContactStateOf<Pack> st = detail::state_pack(pl, P);
           // YADE's operations in YADE's order: flags that sit on a threshold (sliding at a new
           // contact, yielding exactly at sigma_max) then fall the same way.
-          const V3<Pack> v1 = of_i(s.velocity), v2 = of_j(s.velocity);
-          const V3<Pack> w1 = of_i(s.angular_velocity), w2 = of_j(s.angular_velocity);
+          const V3<Pack> v1 = detail::gather(s.velocity.data(), I), v2 = detail::gather(s.velocity.data(), J);
+          const V3<Pack> w1 = detail::gather(s.angular_velocity.data(), I);
+          const V3<Pack> w2 = detail::gather(s.angular_velocity.data(), J);
           const V3<Pack> v_rel = detail::incident_velocity(v1, w1, r1, v2, w2, r2, in.overlap, in.normal);
           detail::fill_kinematics(in, st.normal, v_rel, v2 - v1, w1, w2, ctx.dt);
-          in.reduced_mass = detail::reduced_mass(detail::pack_of([&](std::size_t l) { return s.inverse_mass[I[l]]; }),
-                                                 detail::pack_of([&](std::size_t l) { return s.inverse_mass[J[l]]; }));
+          in.reduced_mass =
+              detail::reduced_mass(detail::gather(s.inverse_mass.data(), I), detail::gather(s.inverse_mass.data(), J));
           const ContactOutputOf<Pack> out = Law::evaluate(detail::constants_of(ctx.constants, type), in, st, params_);
           const V3<Pack> f = -(out.normal_force * in.normal + out.shear_force);
           const V3<Pack> nf = num::cross(in.normal, f);
@@ -294,7 +303,8 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
   // pass is body-sized work. On one thread, dem-bench's 2-thread run spent 5 % of its time in it with
   // the second thread waiting. The gaps are found pair by pair; the touching pairs then go through
   // the law a pack at a time, as in the sphere pass.
-  for_shares(n, n >= parallel_thresholds().bodies, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+  const bool shared = n >= parallel_thresholds().bodies;
+  for_shares(n, shared, [&](std::ptrdiff_t begin, std::ptrdiff_t end) __attribute__((flatten)) {
     constexpr std::size_t block = 256;
     std::uint32_t hits[block];
     double overlap[block], distance[block];
@@ -330,21 +340,20 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
           K[l] = pl.second[P[l]];
           type[l] = pl.type[P[l]];
         }
-        const auto of_k = [&](const std::vector<Vec3>& a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[K[l]]; }); };
-        const auto of_hit = [&](const Vec3* a) { return detail::pack3_of([&](std::size_t l) -> const Vec3& { return a[H[l]]; }); };
         ContactInputOf<Pack> in;
-        in.overlap = detail::pack_of([&](std::size_t l) { return overlap[H[l]]; });
-        in.normal = of_hit(normal);
-        const Pack r = detail::pack_of([&](std::size_t l) { return s.radius[K[l]]; });
-        const V3<Pack> v = of_k(s.velocity), w = of_k(s.angular_velocity), wall_v = of_hit(wall_velocity);
+        in.overlap = detail::gather(overlap, H);
+        in.normal = detail::gather(normal, H);
+        const Pack r = detail::gather(s.radius.data(), K);
+        const V3<Pack> v = detail::gather(s.velocity.data(), K), w = detail::gather(s.angular_velocity.data(), K);
+        const V3<Pack> wall_v = detail::gather(wall_velocity, H);
         ContactStateOf<Pack> st = detail::state_pack(pl, P);
         const V3<Pack> v_rel = detail::incident_velocity(wall_v, zero_vector<Pack>(), Pack(hertzian_wall_factor * r), v,
                                                          w, r, in.overlap, in.normal);
         detail::fill_kinematics(in, st.normal, v_rel, v - wall_v, zero_vector<Pack>(), w, ctx.dt);
-        in.reduced_mass = detail::reduced_mass(Pack(0.0), detail::pack_of([&](std::size_t l) { return s.inverse_mass[K[l]]; }));
+        in.reduced_mass = detail::reduced_mass(Pack(0.0), detail::gather(s.inverse_mass.data(), K));
         const ContactOutputOf<Pack> out = Law::evaluate(detail::constants_of(ctx.constants, type), in, st, params_);
         const V3<Pack> f = -(out.normal_force * in.normal + out.shear_force);
-        const V3<Pack> torque = detail::pack_of([&](std::size_t l) { return distance[H[l]]; }) * num::cross(in.normal, f);
+        const V3<Pack> torque = detail::gather(distance, H) * num::cross(in.normal, f);
         for (std::size_t l = 0; l < k; ++l) {
           const std::size_t p = P[l];
           detail::keep_lane(pl.state[p], st, in.normal, l);

@@ -18,7 +18,7 @@ namespace ballast::dem {
 
 // Suhr & Six (2016); c1 = c2 = 0 gives constant friction.
 template <class T>
-[[gnu::always_inline]] inline T stress_dependent_friction(const T& mu0, const T& c1, const T& c2, const T& mean_pressure) {
+inline T stress_dependent_friction(const T& mu0, const T& c1, const T& c2, const T& mean_pressure) {
   return mu0 + c1 / (1.0 + c2 * mean_pressure);
 }
 
@@ -35,7 +35,7 @@ struct ConicalDamage {
   static PairConstants combine(const Material& a, const Material& b, double r0, const Params& p);
 
   template <class T>
-  [[gnu::always_inline]] static ContactOutputOf<T> evaluate(const PairConstantsOf<T>& c, const ContactInputOf<T>& in, ContactStateOf<T>& s,
+  static ContactOutputOf<T> evaluate(const PairConstantsOf<T>& c, const ContactInputOf<T>& in, ContactStateOf<T>& s,
                                      const Params&) {
     ContactOutputOf<T> out;
     T radius = num::select(s.radius == 0, c.r0, s.radius);
@@ -46,7 +46,8 @@ struct ConicalDamage {
     const auto apart = in.overlap < 0;
     const auto loaded = elastic >= 0 && !apart;
 
-    const auto yielding = c.sigma_max > 0 && 2.0 * c.e_star / std::numbers::pi * num::sqrt(T(elastic / radius)) > c.sigma_max;
+    const auto yielding =
+        c.sigma_max > 0 && 2.0 * c.e_star / std::numbers::pi * num::sqrt(T(elastic / radius)) > c.sigma_max;
     // The radius that puts the Hertz peak pressure exactly on sigma_max at this total overlap:
     // delta_e = h R with h = (pi sigma_max / (2 E*))^2 and delta_e = delta - (R - R0) beta.
     // (Grouped as YADE does, so that steps sitting exactly on sigma_max round the same way.)

@@ -28,7 +28,7 @@ struct HertzMindlin {
   static PairConstants combine(const Material& a, const Material& b, double r0, const Params& p);
 
   template <class T>
-  [[gnu::always_inline]] static ContactOutputOf<T> evaluate(const PairConstantsOf<T>& c, const ContactInputOf<T>& in, ContactStateOf<T>& s,
+  static ContactOutputOf<T> evaluate(const PairConstantsOf<T>& c, const ContactInputOf<T>& in, ContactStateOf<T>& s,
                                      const Params& p) {
     ContactOutputOf<T> out;
     const T root = num::sqrt(in.overlap);

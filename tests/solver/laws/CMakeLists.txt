@@ -21,3 +21,7 @@ ballast_add_test(force_loop_oracle_test
 ballast_add_test(engine_oracle_test
   SOURCES engine_oracle_test.cpp
   LIBS ballast_yade_oracle ballast_solver)
+
+ballast_add_test(contact_lanes_test
+  SOURCES lanes_test.cpp
+  LIBS ballast_solver)

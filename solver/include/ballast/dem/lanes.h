@@ -28,8 +28,6 @@ struct V3 {
   friend V3 operator*(const T& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
   friend V3 operator*(const V3& a, const T& s) { return {a.x * s, a.y * s, a.z * s}; }
   friend V3 operator/(const V3& a, const T& s) { return {a.x / s, a.y / s, a.z / s}; }
-  V3& operator+=(const V3& b) { return *this = *this + b; }
-  V3& operator*=(const T& s) { return *this = *this * s; }
 };
 
 // The vector type of a contact's numbers: Eigen's for one contact, V3 for a pack of them.

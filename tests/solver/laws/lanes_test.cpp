@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "ballast/dem/contact/force_loop.h"
 #include "ballast/dem/laws/cdm.h"
 #include "ballast/dem/laws/hertz_mindlin.h"
 
@@ -101,18 +102,9 @@ Branches expect_lanes_equal_one_at_a_time(const std::vector<Contact>& all, const
   Branches taken;
   for (std::size_t first = 0; first < all.size(); first += pack_width) {
     PairConstantsOf<Pack> c;
-    c.e_star = lanes(all, first, [](const Contact& k) { return k.c.e_star; });
-    c.g_star = lanes(all, first, [](const Contact& k) { return k.c.g_star; });
-    c.kso = lanes(all, first, [](const Contact& k) { return k.c.kso; });
-    c.kno = lanes(all, first, [](const Contact& k) { return k.c.kno; });
-    c.r0 = lanes(all, first, [](const Contact& k) { return k.c.r0; });
-    c.mu0 = lanes(all, first, [](const Contact& k) { return k.c.mu0; });
-    c.c1 = lanes(all, first, [](const Contact& k) { return k.c.c1; });
-    c.c2 = lanes(all, first, [](const Contact& k) { return k.c.c2; });
-    c.sigma_max = lanes(all, first, [](const Contact& k) { return k.c.sigma_max; });
-    c.beta = lanes(all, first, [](const Contact& k) { return k.c.beta; });
-    c.damping_n = lanes(all, first, [](const Contact& k) { return k.c.damping_n; });
-    c.damping_s = lanes(all, first, [](const Contact& k) { return k.c.damping_s; });
+    detail::each_constant([&](double PairConstants::*from, Pack PairConstantsOf<Pack>::*to) {
+      c.*to = lanes(all, first, [&](const Contact& k) { return k.c.*from; });
+    });
     ContactInputOf<Pack> in;
     in.overlap = lanes(all, first, [](const Contact& k) { return k.in.overlap; });
     in.normal = lanes3(all, first, [](const Contact& k) { return k.in.normal; });

@@ -13,8 +13,8 @@
 // and one registration line in its .cpp (the registry lives in solver/, see law_registry.h). The force loop is a template over the law,
 // so evaluate() inlines into the hot loop; only the choice of loop is virtual (once per step).
 // T is double (one contact) or a Pack (one contact per SIMD lane, lanes.h): evaluate() is written
-// once, with num:: operations and selections where a branch would be, and the sphere pass runs it
-// over packs. It is called only on touching pairs (overlap >= 0): the loops end the others.
+// once, with num:: operations and selections where a branch would be, and the sphere and wall
+// passes run it over packs. It is called only on touching pairs (overlap >= 0): the loops end the others.
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 #include <nlohmann/json.hpp>

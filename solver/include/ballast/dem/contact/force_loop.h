@@ -140,8 +140,7 @@ inline ContactStateOf<Pack> state_pack(const PairList& pl, const std::uint32_t* 
   st.sliding = pack_of([&](std::size_t l) { return state(l).sliding; }) != 0;
   return st;
 }
-inline void keep_lane(ContactState& kept, const ContactStateOf<Pack>& st, const V3<Pack>& normal,
-                                             std::size_t l) {
+inline void keep_lane(ContactState& kept, const ContactStateOf<Pack>& st, const V3<Pack>& normal, std::size_t l) {
   kept.shear_force = lane(st.shear_force, l);
   kept.normal = lane(normal, l);
   kept.radius = st.radius[l];

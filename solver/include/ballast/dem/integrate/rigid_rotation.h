@@ -7,99 +7,116 @@
 // world are kept to rounding, the map stays symplectic and time-reversible, and no sin/cos is needed.
 // Energy then has a bounded error of order (omega dt)^2 and no drift.
 //
-// The five sub-rotations are a long chain of dependent operations, so bodies are rotated N at a
-// time on raw arrays whose lanes the compiler vectorises; one body at a time would leave the CPU
-// waiting on that chain.
-#include <cmath>
+// The five sub-rotations are a long chain of dependent operations, so bodies are rotated a pack at
+// a time, one per SIMD lane (lanes.h); one body at a time would leave the CPU waiting on that chain.
+// The step is written once over T (a double or a pack) and gives a lane the bits of one body.
 #include <cstddef>
+#include <type_traits>
 
 #include <Eigen/Core>
 
+#include "ballast/dem/lanes.h"
 #include "ballast/dem/model/clumps.h"
 
 namespace ballast::dem {
 
-inline constexpr std::size_t rotation_batch = 8;
+// Bodies rotated together by the integrator.
+inline constexpr std::size_t rotation_batch = pack_width;
 
 namespace detail {
 
 // Cayley sub-rotation about body axis k by h L_k / I_k: turns the body-frame L (lk, li, lj) by minus
 // that angle and multiplies the unnormalised quaternion by (1, t e_k); (k, i, j) is cyclic.
-template <std::size_t N>
-inline void cayley_about(double h, const double* ik, double* lk, double* li, double* lj, double* qw, double* qk,
-                         double* qi, double* qj) {
-#pragma omp simd
-  for (std::size_t b = 0; b < N; ++b) {
-    const double t = 0.5 * h * lk[b] * ik[b], t2 = t * t;
-    // 1/(1 + t^2) without a division on the chain: the series is exact to rounding below 1e-3.
-    const double inv = t2 < 1e-6 ? 1.0 - t2 + t2 * t2 : 1.0 / (1.0 + t2);
-    const double cs = (1.0 - t2) * inv, sn = 2.0 * t * inv, a = li[b], c = lj[b];
-    li[b] = cs * a + sn * c;
-    lj[b] = -sn * a + cs * c;
-    const double w = qw[b], x = qk[b], y = qi[b], z = qj[b];
-    qw[b] = w - t * x;
-    qk[b] = x + t * w;
-    qi[b] = y + t * z;
-    qj[b] = z - t * y;
-  }
+template <class T>
+inline void cayley_about(double h, const T& ik, T& lk, T& li, T& lj, T& qw, T& qk, T& qi, T& qj) {
+  const T t = 0.5 * h * lk * ik, t2 = t * t;
+  // 1/(1 + t^2) without a division on the chain: the series is exact to rounding below 1e-3.
+  const T inv = num::select(t2 < 1e-6, T(1.0 - t2 + t2 * t2), T(1.0 / (1.0 + t2)));
+  const T cs = (1.0 - t2) * inv, sn = 2.0 * t * inv, a = li, c = lj;
+  li = cs * a + sn * c;
+  lj = -sn * a + cs * c;
+  const T w = qw, x = qk, y = qi, z = qj;
+  qw = w - t * x;
+  qk = x + t * w;
+  qi = y + t * z;
+  qj = z - t * y;
+}
+
+// One step of the bodies in the lanes of T. In: q (x y z w, body -> world, unit), world L and
+// inverse principal moments. Out: the new q, its rotation matrix (row-major) and world omega.
+template <class T>
+struct FreeStep {
+  T q[4], rotation[9], angular_velocity[3];
+};
+
+template <class T>
+inline FreeStep<T> free_step(const T (&q)[4], const T (&angular_momentum)[3], const T (&inverse_inertia)[3], double dt) {
+  const T &x = q[0], &y = q[1], &z = q[2], &w = q[3];
+  const T &a0 = angular_momentum[0], &a1 = angular_momentum[1], &a2 = angular_momentum[2];
+  // L in the body frame: R^T L with R written out from the unit quaternion.
+  T l0 = (1 - 2 * (y * y + z * z)) * a0 + 2 * (x * y + z * w) * a1 + 2 * (x * z - y * w) * a2;
+  T l1 = 2 * (x * y - z * w) * a0 + (1 - 2 * (x * x + z * z)) * a1 + 2 * (y * z + x * w) * a2;
+  T l2 = 2 * (x * z + y * w) * a0 + 2 * (y * z - x * w) * a1 + (1 - 2 * (x * x + y * y)) * a2;
+  const T &i0 = inverse_inertia[0], &i1 = inverse_inertia[1], &i2 = inverse_inertia[2];
+  T qx = x, qy = y, qz = z, qw = w;
+  cayley_about(0.5 * dt, i0, l0, l1, l2, qw, qx, qy, qz);
+  cayley_about(0.5 * dt, i1, l1, l2, l0, qw, qy, qz, qx);
+  cayley_about(dt, i2, l2, l0, l1, qw, qz, qx, qy);
+  cayley_about(0.5 * dt, i1, l1, l2, l0, qw, qy, qz, qx);
+  cayley_about(0.5 * dt, i0, l0, l1, l2, qw, qx, qy, qz);
+  const T s = 1.0 / num::sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
+  FreeStep<T> out;
+  const T nx = qx * s, ny = qy * s, nz = qz * s, nw = qw * s;
+  out.q[0] = nx;
+  out.q[1] = ny;
+  out.q[2] = nz;
+  out.q[3] = nw;
+  T* r = out.rotation;
+  r[0] = 1 - 2 * (ny * ny + nz * nz);
+  r[1] = 2 * (nx * ny - nz * nw);
+  r[2] = 2 * (nx * nz + ny * nw);
+  r[3] = 2 * (nx * ny + nz * nw);
+  r[4] = 1 - 2 * (nx * nx + nz * nz);
+  r[5] = 2 * (ny * nz - nx * nw);
+  r[6] = 2 * (nx * nz - ny * nw);
+  r[7] = 2 * (ny * nz + nx * nw);
+  r[8] = 1 - 2 * (nx * nx + ny * ny);
+  const T o0 = l0 * i0, o1 = l1 * i1, o2 = l2 * i2;
+  out.angular_velocity[0] = r[0] * o0 + r[1] * o1 + r[2] * o2;
+  out.angular_velocity[1] = r[3] * o0 + r[4] * o1 + r[5] * o2;
+  out.angular_velocity[2] = r[6] * o0 + r[7] * o1 + r[8] * o2;
+  return out;
 }
 
 }  // namespace detail
 
-// N bodies: q holds 4 doubles per body (x y z w, body -> world, unit; Eigen's layout), angular
-// momentum and inverse principal moments 3 each. Writes the new q, each new rotation matrix
-// (9 doubles, row-major) and the new world angular velocity (3 doubles).
+// N bodies (1 or rotation_batch) on raw arrays: q holds 4 doubles per body (x y z w, body -> world,
+// unit; Eigen's layout), angular momentum and inverse principal moments 3 each. Writes the new q,
+// each new rotation matrix (9 doubles, row-major) and the new world angular velocity (3 doubles).
+// flatten: GCC otherwise leaves the sub-rotations and the pack operations as calls.
 template <std::size_t N>
-inline void free_rotation(double* __restrict q, const double* __restrict angular_momentum,
+[[gnu::flatten]] inline void free_rotation(double* __restrict q, const double* __restrict angular_momentum,
                           const double* __restrict inverse_inertia, double dt, double* __restrict rotation,
                           double* __restrict angular_velocity) {
-  double qx[N], qy[N], qz[N], qw[N], l0[N], l1[N], l2[N], i0[N], i1[N], i2[N];
-#pragma omp simd
-  for (std::size_t b = 0; b < N; ++b) {
-    const double x = q[4 * b], y = q[4 * b + 1], z = q[4 * b + 2], w = q[4 * b + 3];
-    const double a0 = angular_momentum[3 * b], a1 = angular_momentum[3 * b + 1], a2 = angular_momentum[3 * b + 2];
-    qx[b] = x;
-    qy[b] = y;
-    qz[b] = z;
-    qw[b] = w;
-    // L in the body frame: R^T L with R written out from the unit quaternion.
-    l0[b] = (1 - 2 * (y * y + z * z)) * a0 + 2 * (x * y + z * w) * a1 + 2 * (x * z - y * w) * a2;
-    l1[b] = 2 * (x * y - z * w) * a0 + (1 - 2 * (x * x + z * z)) * a1 + 2 * (y * z + x * w) * a2;
-    l2[b] = 2 * (x * z + y * w) * a0 + 2 * (y * z - x * w) * a1 + (1 - 2 * (x * x + y * y)) * a2;
-    i0[b] = inverse_inertia[3 * b];
-    i1[b] = inverse_inertia[3 * b + 1];
-    i2[b] = inverse_inertia[3 * b + 2];
-  }
-  detail::cayley_about<N>(0.5 * dt, i0, l0, l1, l2, qw, qx, qy, qz);
-  detail::cayley_about<N>(0.5 * dt, i1, l1, l2, l0, qw, qy, qz, qx);
-  detail::cayley_about<N>(dt, i2, l2, l0, l1, qw, qz, qx, qy);
-  detail::cayley_about<N>(0.5 * dt, i1, l1, l2, l0, qw, qy, qz, qx);
-  detail::cayley_about<N>(0.5 * dt, i0, l0, l1, l2, qw, qx, qy, qz);
-#pragma omp simd
-  for (std::size_t b = 0; b < N; ++b) {
-    const double s = 1.0 / std::sqrt(qx[b] * qx[b] + qy[b] * qy[b] + qz[b] * qz[b] + qw[b] * qw[b]);
-    const double x = qx[b] * s, y = qy[b] * s, z = qz[b] * s, w = qw[b] * s;
-    q[4 * b] = x;
-    q[4 * b + 1] = y;
-    q[4 * b + 2] = z;
-    q[4 * b + 3] = w;
-    double* r = rotation + 9 * b;
-    r[0] = 1 - 2 * (y * y + z * z);
-    r[1] = 2 * (x * y - z * w);
-    r[2] = 2 * (x * z + y * w);
-    r[3] = 2 * (x * y + z * w);
-    r[4] = 1 - 2 * (x * x + z * z);
-    r[5] = 2 * (y * z - x * w);
-    r[6] = 2 * (x * z - y * w);
-    r[7] = 2 * (y * z + x * w);
-    r[8] = 1 - 2 * (x * x + y * y);
-    const double o0 = l0[b] * i0[b], o1 = l1[b] * i1[b], o2 = l2[b] * i2[b];
-    angular_velocity[3 * b] = r[0] * o0 + r[1] * o1 + r[2] * o2;
-    angular_velocity[3 * b + 1] = r[3] * o0 + r[4] * o1 + r[5] * o2;
-    angular_velocity[3 * b + 2] = r[6] * o0 + r[7] * o1 + r[8] * o2;
-  }
+  static_assert(N == 1 || N == pack_width, "bodies go one at a time or a pack at a time");
+  using T = std::conditional_t<N == 1, double, Pack>;
+  // Field k of body b of an array with `stride` doubles per body, as a T.
+  const auto load = [](const double* a, std::size_t stride, std::size_t k) -> T {
+    if constexpr (N == 1) return a[k];
+    else return Pack([&](auto b) { return a[stride * b + k]; });
+  };
+  const auto store = [](double* a, std::size_t stride, std::size_t k, const T& v) {
+    if constexpr (N == 1) a[k] = v;
+    else for (std::size_t b = 0; b < N; ++b) a[stride * b + k] = v[b];
+  };
+  const T q_in[4] = {load(q, 4, 0), load(q, 4, 1), load(q, 4, 2), load(q, 4, 3)};
+  const T l_in[3] = {load(angular_momentum, 3, 0), load(angular_momentum, 3, 1), load(angular_momentum, 3, 2)};
+  const T i_in[3] = {load(inverse_inertia, 3, 0), load(inverse_inertia, 3, 1), load(inverse_inertia, 3, 2)};
+  const detail::FreeStep<T> out = detail::free_step(q_in, l_in, i_in, dt);
+  for (std::size_t k = 0; k < 4; ++k) store(q, 4, k, out.q[k]);
+  for (std::size_t k = 0; k < 9; ++k) store(rotation, 9, k, out.rotation[k]);
+  for (std::size_t k = 0; k < 3; ++k) store(angular_velocity, 3, k, out.angular_velocity[k]);
 }
-
 struct Rotated {
   Eigen::Matrix3d rotation;  // body -> world at the new orientation
   Vec3 angular_velocity;     // rad/s, world frame, at the new orientation

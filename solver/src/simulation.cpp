@@ -88,29 +88,62 @@ std::uint32_t Simulation::add_clump(std::span<const Vec3> centres, std::span<con
 
 namespace {
 
-// Rewrites the member spheres of one clump from its rigid-body state.
-void place_members(const Clumps& c, std::uint32_t id, const Eigen::Matrix3d& rot, Spheres& s) {
-  const std::uint32_t end = c.first_sphere[id] + c.sphere_count[id];
-  for (std::uint32_t m = c.first_sphere[id]; m < end; ++m) {
-    const Vec3 arm = rot * s.body_offset[m];
-    s.position[m] = c.position[id] + arm;
-    s.velocity[m] = c.velocity[id] + c.angular_velocity[id].cross(arm);
-    s.angular_velocity[m] = c.angular_velocity[id];
+// Rewrites the member spheres of clumps c0, c0 + 1, ..., one per lane of T (a double: clump c0
+// alone), from their rigid-body state and rotation matrices (row-major), and returns each lane's
+// largest squared displacement of a member from `reference` (where the lists were built) if given.
+// The rotation and angular velocity come in lanes rather than back from memory: a vector load of
+// numbers just stored one by one waits until all of them have reached the cache.
+template <class T>
+T place_members(const Clumps& c, std::size_t c0, const T (&rot)[9], const VecOf<T>& omega, Spheres& s,
+                const std::vector<Vec3>* reference) {
+  constexpr std::size_t N = lane_count<T>;
+  const auto vector_of = [](const std::vector<Vec3>& a, const std::uint32_t* at) -> VecOf<T> {
+    if constexpr (N == 1) return a[at[0]];
+    else return detail::gather(a.data(), at);
+  };
+  std::uint32_t body[N], count[N];
+  for (std::size_t l = 0; l < N; ++l) {
+    body[l] = static_cast<std::uint32_t>(c0 + l);
+    count[l] = c.sphere_count[c0 + l];
   }
-}
-
-// The same, returning the members' largest squared displacement from where the lists were built.
-double place_members(const Clumps& c, std::uint32_t id, const Eigen::Matrix3d& rot, Spheres& s,
-                     const std::vector<Vec3>& reference) {
-  place_members(c, id, rot, s);
-  double d2 = 0;
-  const std::uint32_t end = c.first_sphere[id] + c.sphere_count[id];
-  for (std::uint32_t m = c.first_sphere[id]; m < end; ++m) d2 = std::max(d2, (s.position[m] - reference[m]).squaredNorm());
-  return d2;
+  const VecOf<T> x = vector_of(c.position, body), v = vector_of(c.velocity, body);
+  T drift2(0.0);
+  const std::uint32_t most = *std::max_element(count, count + N);
+  for (std::uint32_t m = 0; m < most; ++m) {
+    std::uint32_t sphere[N];
+    // Every clump has a member; a lane past its clump's count repeats the last one and writes nothing.
+    for (std::size_t l = 0; l < N; ++l) sphere[l] = c.first_sphere[c0 + l] + std::min(m, count[l] - 1);
+    const VecOf<T> b = vector_of(s.body_offset, sphere);
+    // R b with Eigen's operations for a 3x3 matrix times a vector, which the engine used before and
+    // whose numbers it keeps (read off GCC 12's code for Eigen 3.4): rows 0 and 1 accumulated
+    // column by column with multiply-adds (fused where the build has them), row 2 a plain sum from
+    // the last column.
+    const auto packet_row = [&](int r) {
+      return num::multiply_add(T(rot[3 * r + 2]), num::component(b, 2),
+                               num::multiply_add(T(rot[3 * r + 1]), num::component(b, 1), T(rot[3 * r] * num::component(b, 0))));
+    };
+    const T last_row = rot[8] * num::component(b, 2) + rot[7] * num::component(b, 1) + rot[6] * num::component(b, 0);
+    const VecOf<T> arm{packet_row(0), packet_row(1), last_row};
+    const VecOf<T> position = x + arm, velocity = v + num::cross(omega, arm);
+    const auto lane_vector = [](const VecOf<T>& a, std::size_t l) {
+      return Vec3(lane_of(num::component(a, 0), l), lane_of(num::component(a, 1), l), lane_of(num::component(a, 2), l));
+    };
+    for (std::size_t l = 0; l < N; ++l) {
+      if (m >= count[l]) continue;
+      s.position[sphere[l]] = lane_vector(position, l);
+      s.velocity[sphere[l]] = lane_vector(velocity, l);
+      s.angular_velocity[sphere[l]] = lane_vector(omega, l);
+    }
+    if (reference) drift2 = num::max(drift2, num::squared_norm(VecOf<T>(position - vector_of(*reference, sphere))));
+  }
+  return drift2;
 }
 
 void place_members(const Clumps& c, std::uint32_t id, Spheres& s) {
-  place_members(c, id, c.orientation[id].toRotationMatrix(), s);
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rot = c.orientation[id].toRotationMatrix();
+  double r[9];
+  std::copy(rot.data(), rot.data() + 9, r);
+  place_members<double>(c, id, r, c.angular_velocity[id], s, nullptr);
 }
 
 }  // namespace
@@ -367,27 +400,26 @@ void Simulation::integrate() {
         if (lambda > 0) damp_torque(torque, clumps_.angular_velocity[c], lambda);
         clumps_.angular_momentum[c] += dt * torque;
       }
-      double rotation[9 * batch];
+      for (std::size_t c = c0; c < c1; ++c) clumps_.position[c] += dt * clumps_.velocity[c];
       if (all_dynamic && c1 - c0 == batch) {
-        free_rotation<batch>(clumps_.orientation[c0].coeffs().data(), clumps_.angular_momentum[c0].data(),
-                             clumps_.inverse_inertia[c0].data(), dt, rotation, clumps_.angular_velocity[c0].data());
-      } else {
-        for (std::size_t c = c0; c < c1; ++c) {
-          double* r = rotation + 9 * (c - c0);
-          if (clumps_.dynamic[c]) {
-            free_rotation<1>(clumps_.orientation[c].coeffs().data(), clumps_.angular_momentum[c].data(),
-                             clumps_.inverse_inertia[c].data(), dt, r, clumps_.angular_velocity[c].data());
-          } else {
-            kinematic_rotation(clumps_.orientation[c], clumps_.angular_velocity[c], dt);
-            Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> as_matrix(r);
-            as_matrix = clumps_.orientation[c].toRotationMatrix();
-          }
-        }
+        const detail::FreeStep<Pack> turned = free_rotation<Pack>(clumps_, c0, dt);
+        const V3<Pack> omega{turned.angular_velocity[0], turned.angular_velocity[1], turned.angular_velocity[2]};
+        const Pack drift = place_members<Pack>(clumps_, c0, turned.rotation, omega, spheres_, &reference);
+        share_drift2 = std::max(share_drift2, std::experimental::hmax(drift));
+        continue;
       }
       for (std::size_t c = c0; c < c1; ++c) {
-        clumps_.position[c] += dt * clumps_.velocity[c];
-        const Eigen::Matrix3d rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation + 9 * (c - c0));
-        share_drift2 = std::max(share_drift2, place_members(clumps_, static_cast<std::uint32_t>(c), rot, spheres_, reference));
+        double rot[9];
+        if (clumps_.dynamic[c]) {
+          const detail::FreeStep<double> turned = free_rotation<double>(clumps_, c, dt);
+          std::copy(turned.rotation, turned.rotation + 9, rot);
+        } else {
+          kinematic_rotation(clumps_.orientation[c], clumps_.angular_velocity[c], dt);
+          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> as_matrix(rot);
+          as_matrix = clumps_.orientation[c].toRotationMatrix();
+        }
+        share_drift2 = std::max(share_drift2, place_members<double>(clumps_, c, rot, clumps_.angular_velocity[c], spheres_, &reference));
+
       }
     }
     return share_drift2;

@@ -4,6 +4,7 @@
 // Every operation is the one the scalar code did, in its order (Eigen sums x + y + z left to right),
 // and the engine is built without fused multiply-adds: a lane gives the bits a scalar run gives.
 // Branches become selections: both sides are computed, a mask picks one, lane by lane.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <experimental/simd>
@@ -36,6 +37,17 @@ using VecOf = std::conditional_t<std::is_same_v<T, double>, Eigen::Vector3d, V3<
 // What a comparison of T gives: bool, or a mask with one flag per lane.
 template <class T>
 using MaskOf = std::conditional_t<std::is_same_v<T, double>, bool, typename Pack::mask_type>;
+
+// How many contacts (or bodies) a T holds; a T whose lane l is at(l); lane l of a T.
+template <class T>
+inline constexpr std::size_t lane_count = std::is_same_v<T, double> ? 1 : pack_width;
+template <class T, class F>
+inline T from_lanes(F&& at) {
+  if constexpr (std::is_same_v<T, double>) return at(std::size_t{0});
+  else return T([&](auto l) { return static_cast<double>(at(static_cast<std::size_t>(l))); });
+}
+inline double lane_of(double x, std::size_t) { return x; }
+inline double lane_of(const Pack& x, std::size_t l) { return x[l]; }
 
 template <class T>
 inline VecOf<T> zero_vector() {
@@ -88,6 +100,30 @@ inline V3<T> cross(const V3<T>& a, const V3<T>& b) {
 template <class V>
 inline auto squared_norm(const V& a) {
   return dot(a, a);
+}
+// a b + c, fused (one rounding) where the build has fused multiply-adds, as Eigen's packet
+// operations do; the laws never call it.
+inline double multiply_add(double a, double b, double c) {
+#ifdef __FMA__
+  return std::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+inline Pack multiply_add(const Pack& a, const Pack& b, const Pack& c) {
+#ifdef __FMA__
+  return std::experimental::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+inline double max(double a, double b) { return std::max(a, b); }
+inline Pack max(const Pack& a, const Pack& b) { return std::experimental::max(a, b); }
+// Component k (0: x, 1: y, 2: z) of a vector of either kind.
+inline double component(const Eigen::Vector3d& v, int k) { return v[k]; }
+template <class T>
+inline const T& component(const V3<T>& v, int k) {
+  return k == 0 ? v.x : k == 1 ? v.y : v.z;
 }
 
 }  // namespace num

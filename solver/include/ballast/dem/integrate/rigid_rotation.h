@@ -90,33 +90,26 @@ inline FreeStep<T> free_step(const T (&q)[4], const T (&angular_momentum)[3], co
 
 }  // namespace detail
 
-// N bodies (1 or rotation_batch) on raw arrays: q holds 4 doubles per body (x y z w, body -> world,
-// unit; Eigen's layout), angular momentum and inverse principal moments 3 each. Writes the new q,
-// each new rotation matrix (9 doubles, row-major) and the new world angular velocity (3 doubles).
+// Turns the bodies c0, c0 + 1, ... of c, one per lane of T (a double: body c0 alone), over dt at
+// their angular momentum: writes their orientation and angular velocity and returns the step,
+// whose rotation matrices the members' placement then takes from the lanes.
 // flatten: GCC otherwise leaves the sub-rotations and the pack operations as calls.
-template <std::size_t N>
-[[gnu::flatten]] inline void free_rotation(double* __restrict q, const double* __restrict angular_momentum,
-                          const double* __restrict inverse_inertia, double dt, double* __restrict rotation,
-                          double* __restrict angular_velocity) {
-  static_assert(N == 1 || N == pack_width, "bodies go one at a time or a pack at a time");
-  using T = std::conditional_t<N == 1, double, Pack>;
-  // Field k of body b of an array with `stride` doubles per body, as a T.
-  const auto load = [](const double* a, std::size_t stride, std::size_t k) -> T {
-    if constexpr (N == 1) return a[k];
-    else return Pack([&](auto b) { return a[stride * b + k]; });
-  };
-  const auto store = [](double* a, std::size_t stride, std::size_t k, const T& v) {
-    if constexpr (N == 1) a[k] = v;
-    else for (std::size_t b = 0; b < N; ++b) a[stride * b + k] = v[b];
-  };
-  const T q_in[4] = {load(q, 4, 0), load(q, 4, 1), load(q, 4, 2), load(q, 4, 3)};
-  const T l_in[3] = {load(angular_momentum, 3, 0), load(angular_momentum, 3, 1), load(angular_momentum, 3, 2)};
-  const T i_in[3] = {load(inverse_inertia, 3, 0), load(inverse_inertia, 3, 1), load(inverse_inertia, 3, 2)};
-  const detail::FreeStep<T> out = detail::free_step(q_in, l_in, i_in, dt);
-  for (std::size_t k = 0; k < 4; ++k) store(q, 4, k, out.q[k]);
-  for (std::size_t k = 0; k < 9; ++k) store(rotation, 9, k, out.rotation[k]);
-  for (std::size_t k = 0; k < 3; ++k) store(angular_velocity, 3, k, out.angular_velocity[k]);
+template <class T>
+[[gnu::flatten]] inline detail::FreeStep<T> free_rotation(Clumps& c, std::size_t c0, double dt) {
+  T q[4], l[3], i[3];
+  for (std::size_t k = 0; k < 4; ++k) q[k] = from_lanes<T>([&](std::size_t b) { return c.orientation[c0 + b].coeffs()[k]; });
+  for (std::size_t k = 0; k < 3; ++k) {
+    l[k] = from_lanes<T>([&](std::size_t b) { return c.angular_momentum[c0 + b][k]; });
+    i[k] = from_lanes<T>([&](std::size_t b) { return c.inverse_inertia[c0 + b][k]; });
+  }
+  const detail::FreeStep<T> out = detail::free_step(q, l, i, dt);
+  for (std::size_t b = 0; b < lane_count<T>; ++b) {
+    for (std::size_t k = 0; k < 4; ++k) c.orientation[c0 + b].coeffs()[k] = lane_of(out.q[k], b);
+    for (std::size_t k = 0; k < 3; ++k) c.angular_velocity[c0 + b][k] = lane_of(out.angular_velocity[k], b);
+  }
+  return out;
 }
+
 struct Rotated {
   Eigen::Matrix3d rotation;  // body -> world at the new orientation
   Vec3 angular_velocity;     // rad/s, world frame, at the new orientation
@@ -124,12 +117,15 @@ struct Rotated {
 
 // One body, Eigen types.
 inline Rotated free_rotation(Quat& q, const Vec3& angular_momentum, const Vec3& inverse_inertia, double dt) {
-  double rot[9];
-  Rotated out;
-  free_rotation<1>(q.coeffs().data(), angular_momentum.data(), inverse_inertia.data(), dt, rot,
-                   out.angular_velocity.data());
-  out.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rot);
-  return out;
+  const double q_in[4] = {q.x(), q.y(), q.z(), q.w()};
+  const double l[3] = {angular_momentum.x(), angular_momentum.y(), angular_momentum.z()};
+  const double i[3] = {inverse_inertia.x(), inverse_inertia.y(), inverse_inertia.z()};
+  const detail::FreeStep<double> out = detail::free_step(q_in, l, i, dt);
+  q.coeffs() = Eigen::Vector4d(out.q[0], out.q[1], out.q[2], out.q[3]);
+  Rotated r;
+  r.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.rotation);
+  r.angular_velocity = Vec3(out.angular_velocity[0], out.angular_velocity[1], out.angular_velocity[2]);
+  return r;
 }
 
 // Advances q by a prescribed world angular velocity (a non-dynamic body).

@@ -370,11 +370,9 @@ void Simulation::integrate() {
         Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
         const std::uint32_t end = clumps_.first_sphere[c] + clumps_.sphere_count[c];
         for (std::uint32_t s = clumps_.first_sphere[c]; s < end; ++s) {
-          Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-          if (inc.first_begin[s] < inc.first_begin[s + 1]) {
-            f += sp.row_force[s];
-            t += sp.row_torque[s];
-          }
+          // Zero plus the row sums, as a sum from zero: the row of a sphere without pairs as first is
+          // zero (PairList::row_force), and adding it costs less than the unpredictable branch around it.
+          Vec3 f = Vec3::Zero() + sp.row_force[s], t = Vec3::Zero() + sp.row_torque[s];
           for (std::uint32_t q = inc.second_begin[s]; q < inc.second_begin[s + 1]; ++q) {
             f -= sp.force_by_second[q];
             t += sp.torque_by_second[q];

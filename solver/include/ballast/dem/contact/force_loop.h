@@ -190,8 +190,8 @@ template <class Law>
 void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) const {
   const Spheres& s = ctx.spheres;
   const std::size_t n = pl.size();
-  pl.row_force.resize(s.size());
-  pl.row_torque.resize(s.size());
+  pl.row_force.resize(s.size(), Vec3::Zero());
+  pl.row_torque.resize(s.size(), Vec3::Zero());
   const bool by_second = pl.second_slot.size() == n;  // a list made by hand may have no such order
   // flatten: every helper of the pass inlines into it (GCC left the pack gathers as calls, which
   // made the lanes no faster than one contact at a time).

@@ -25,7 +25,8 @@ struct PairList {
   std::vector<double> normal_stiffness;  // N/m, the law's kn
   // Sphere pairs only, per sphere s with pairs whose first is s: the sums of f and of the torques
   // on s over those pairs, in list order. The contact pass sums each such row as it goes (a thread
-  // owns whole rows), so the per-sphere gather reads one entry instead of the row.
+  // owns whole rows), so the per-sphere gather reads one entry instead of the row. A sphere without
+  // pairs as first has zero sums: the entries start at zero with each list and only rows are written.
   std::vector<Vec3> row_force, row_torque;
   // Sphere pairs only, both set from the states when the list is built (mark_contacts):
   // touching[p] is in_contact(state[p]) kept by the contact pass, so that it skips a distant pair
@@ -54,6 +55,8 @@ struct PairList {
     normal_force.assign(n, 0.0);
     normal_stiffness.assign(n, 0.0);
     touching.assign(n, 0);
+    row_force.clear();
+    row_torque.clear();
     cost.clear();
     second_slot.clear();
     force_by_second.clear();

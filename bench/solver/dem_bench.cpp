@@ -1,12 +1,16 @@
 // dem-bench: sphere-steps per second of the engine on the paper's dense packing (3317 clumps of three
 // spheres in the 300 x 300 mm box), Hertz-Mindlin at a fixed time step, on 1 and 2 threads; with
 // --yade and --liggghts the same packing and step run in YADE 2023.02a and LIGGGHTS 3.8, and the
-// table gives every speed beside ours with the ratio.
+// table gives every speed beside ours with the ratio. With --rounds N the whole set runs N times,
+// engine after engine, and each ratio to a peer is the median of the N rounds' ratios: this
+// machine's speed drifts by up to two times within minutes, and a peer's run lasts ten times ours.
 #include <omp.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -76,6 +80,44 @@ Row time_ours(const std::filesystem::path& packing_file, const std::string& law,
   return r;
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Row k of the round whose row k has the median speed (the lower of the middle two).
+std::vector<Row> median_rows(const std::vector<std::vector<Row>>& rounds) {
+  std::vector<Row> rows;
+  for (std::size_t k = 0; k < rounds.front().size(); ++k) {
+    std::vector<const Row*> kth;
+    for (const auto& round : rounds) kth.push_back(&round[k]);
+    std::sort(kth.begin(), kth.end(), [](const Row* a, const Row* b) { return a->rate() < b->rate(); });
+    rows.push_back(*kth[(kth.size() - 1) / 2]);
+  }
+  return rows;
+}
+
+// For every peer row: our first row of the same thread count over it, round by round, and the median.
+void print_peer_ratios(const std::vector<std::vector<Row>>& rounds, std::size_t ours) {
+  const std::vector<Row>& first = rounds.front();
+  for (std::size_t k = ours; k < first.size(); ++k) {
+    const auto mine = std::find_if(first.begin(), first.begin() + static_cast<std::ptrdiff_t>(ours),
+                                   [&](const Row& r) { return r.threads == first[k].threads; });
+    if (mine == first.begin() + static_cast<std::ptrdiff_t>(ours)) continue;
+    const auto m = static_cast<std::size_t>(mine - first.begin());
+    std::vector<double> ratios;
+    std::string each;
+    for (const auto& round : rounds) {
+      ratios.push_back(round[m].rate() / round[k].rate());
+      char text[32];
+      std::snprintf(text, sizeof text, "%s%.1f", each.empty() ? "" : ", ", ratios.back());
+      each += text;
+    }
+    std::printf("%s / %s on %d threads: %.1f times (median of %zu rounds: %s)\n", mine->engine.c_str(),
+                first[k].engine.c_str(), first[k].threads, median(ratios), rounds.size(), each.c_str());
+  }
+}
+
 void print(const std::vector<Row>& rows) {
   const double ours = rows.front().rate();
   std::printf("\n%-36s %7s %7s %8s %9s %9s %12s %8s  %s\n", "engine", "threads", "spheres", "steps", "wall [s]",
@@ -96,6 +138,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> laws{"hertz_mindlin"};
   bool yade = false, liggghts = false;
   double skin = 0;
+  int rounds = 1;
   std::vector<std::string> splits{"cost"};
   app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
   app.add_option("--config", config, "study configuration (clump, box, materials)")->capture_default_str();
@@ -111,6 +154,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--yade", yade, "also time YADE (yade -j<threads>) on the same packing and step");
   app.add_flag("--liggghts", liggghts, "also time LIGGGHTS (mpirun -np <threads>) on the same packing and step");
+  app.add_option("--rounds", rounds,
+                 "times the whole set runs, engine after engine; the table shows each row's median round and every "
+                 "ratio to a peer is the median of the rounds' ratios")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     std::filesystem::create_directories(work);
@@ -123,25 +171,37 @@ int main(int argc, char** argv) {
                   sim.clumps().size(), sim.spheres().size(), sim.contact_statistics().contacts, sim.time_step(),
                   sim.time_step() / sim.stable_time_step().limit);
     }
-    std::vector<Row> rows;
-    for (const auto& law : laws)
-      for (int t : threads)
-        for (const auto& split : splits) {
-          rows.push_back(time_ours(packing_file, law, study, t, steps, skin, split));
-          std::fprintf(stderr, "  %s, %d threads, split by %s: %.3e sphere-steps/s\n", law.c_str(), t, split.c_str(),
-                       rows.back().rate());
-        }
     const Simulation sim = Simulation::load_snapshot(packing_file);
-    for (int t : threads) {
-      const BenchSetup setup{work, steps, 200, t};
-      if (yade)
-        if (const auto r = run_yade(sim, setup, std::filesystem::path(BALLAST_SOURCE_DIR) / "bench/solver/yade_bench.py"))
-          rows.push_back(Row{"YADE 2023.02a", t, r->steps, r->spheres, {r->seconds, 0}, r->note});
-      if (liggghts)
-        if (const auto r = run_liggghts(sim, setup))
-          rows.push_back(Row{"LIGGGHTS 3.8", t, r->steps, r->spheres, {r->seconds, 0}, r->note});
+    std::vector<std::vector<Row>> by_round;
+    std::size_t ours = 0;
+    for (int round = 1; round <= rounds; ++round) {
+      std::vector<Row> rows;
+      for (const auto& law : laws)
+        for (int t : threads)
+          for (const auto& split : splits) {
+            rows.push_back(time_ours(packing_file, law, study, t, steps, skin, split));
+            std::fprintf(stderr, "  round %d: %s, %d threads, split by %s: %.3e sphere-steps/s\n", round, law.c_str(), t,
+                         split.c_str(), rows.back().rate());
+          }
+      ours = rows.size();
+      for (int t : threads) {
+        const BenchSetup setup{work, steps, 200, t};
+        if (yade)
+          if (const auto r = run_yade(sim, setup, std::filesystem::path(BALLAST_SOURCE_DIR) / "bench/solver/yade_bench.py"))
+            rows.push_back(Row{"YADE 2023.02a", t, r->steps, r->spheres, {r->seconds, 0}, r->note});
+        if (liggghts)
+          if (const auto r = run_liggghts(sim, setup))
+            rows.push_back(Row{"LIGGGHTS 3.8", t, r->steps, r->spheres, {r->seconds, 0}, r->note});
+      }
+      // A peer that fails in one round but not another leaves rows that no longer line up.
+      if (!by_round.empty() && rows.size() != by_round.front().size())
+        throw std::runtime_error("round " + std::to_string(round) + " timed " + std::to_string(rows.size()) +
+                                 " runs, round 1 " + std::to_string(by_round.front().size()));
+      by_round.push_back(std::move(rows));
     }
-    print(rows);
+    if (rounds > 1) std::printf("\neach row: its median round of %d\n", rounds);
+    print(median_rows(by_round));
+    print_peer_ratios(by_round, ours);
     std::printf("peak memory of this process: %.0f MB\n", peak_memory_mb());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem-bench: %s\n", e.what());

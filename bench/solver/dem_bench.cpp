@@ -6,8 +6,8 @@
 // machine's speed drifts by up to two times within minutes, and a peer's run lasts ten times ours.
 #include <omp.h>
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>

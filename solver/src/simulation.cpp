@@ -93,8 +93,9 @@ namespace {
 // largest squared displacement of a member from `reference` (where the lists were built) if given.
 // The rotation and angular velocity come in lanes rather than back from memory: a vector load of
 // numbers just stored one by one waits until all of them have reached the cache.
+// flatten: GCC otherwise leaves the pack operations as calls.
 template <class T>
-T place_members(const Clumps& c, std::size_t c0, const T (&rot)[9], const VecOf<T>& omega, Spheres& s,
+[[gnu::flatten]] T place_members(const Clumps& c, std::size_t c0, const T (&rot)[9], const VecOf<T>& omega, Spheres& s,
                 const std::vector<Vec3>* reference) {
   constexpr std::size_t N = lane_count<T>;
   const auto vector_of = [](const std::vector<Vec3>& a, const std::uint32_t* at) -> VecOf<T> {

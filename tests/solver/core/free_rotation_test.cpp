@@ -1,6 +1,7 @@
 // A torque-free asymmetric clump: the integrator must keep the angular momentum and the energy and
 // follow Euler's equations (not the spherical-body shortcut omega = L / I).
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,34 @@ TEST(SolverFreeRotation, SphereSpinsAtLOverI) {
   const double per_step = 2.0 * std::atan(0.5 * 4.0 * 1e-3);
   EXPECT_NEAR(2.0 * std::atan2(q.z(), q.w()), 1000 * per_step, 1e-9);
   EXPECT_NEAR(1000 * per_step, 4.0, 1e-5);
+}
+
+// The integrator turns a pack of bodies at a time: each lane must give the bits of that body turned
+// alone, including lanes that take the exact 1/(1 + t^2) instead of its series (fast spins).
+TEST(SolverFreeRotation, APackOfBodiesTurnsAsEachBodyAlone) {
+  Clumps packed;
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const std::size_t n = 2 * pack_width;
+  for (std::size_t b = 0; b < n; ++b) {
+    packed.orientation.push_back(Quat(unit(random), unit(random), unit(random), unit(random)).normalized());
+    // Lanes alternate between spins of a few rad/s and of 1e4 rad/s (t^2 above 1e-6 at this step).
+    const double scale = b % 2 ? 1e4 : 3.0;
+    packed.angular_momentum.push_back(scale * 1e-5 * Vec3(unit(random), unit(random), unit(random)));
+    packed.inverse_inertia.push_back(1e5 * Vec3(1.0 + 0.5 * unit(random), 1.5, 2.0 + 0.5 * unit(random)));
+    packed.angular_velocity.push_back(Vec3::Zero());
+  }
+  Clumps alone = packed;
+  const double dt = 2e-6;
+  for (std::size_t c0 = 0; c0 < n; c0 += pack_width) {
+    const detail::FreeStep<Pack> turned = free_rotation<Pack>(packed, c0, dt);
+    for (std::size_t b = c0; b < c0 + pack_width; ++b) {
+      const detail::FreeStep<double> one = free_rotation<double>(alone, b, dt);
+      for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(turned.rotation[k][b - c0], one.rotation[k]) << "body " << b;
+      EXPECT_EQ(packed.orientation[b].coeffs(), alone.orientation[b].coeffs()) << "body " << b;
+      EXPECT_EQ(packed.angular_velocity[b], alone.angular_velocity[b]) << "body " << b;
+    }
+  }
 }
 
 }  // namespace

@@ -95,8 +95,8 @@ namespace {
 // numbers just stored one by one waits until all of them have reached the cache.
 // flatten: GCC otherwise leaves the pack operations as calls.
 template <class T>
-[[gnu::flatten]] T place_members(const Clumps& c, std::size_t c0, const T (&rot)[9], const VecOf<T>& omega, Spheres& s,
-                const std::vector<Vec3>* reference) {
+[[gnu::flatten]] T place_members(const Clumps& c, std::size_t c0, const T (&rot)[9], const VecOf<T>& omega,
+                                 Spheres& s, const std::vector<Vec3>* reference) {
   constexpr std::size_t N = lane_count<T>;
   const auto vector_of = [](const std::vector<Vec3>& a, const std::uint32_t* at) -> VecOf<T> {
     if constexpr (N == 1) return a[at[0]];
@@ -418,7 +418,6 @@ void Simulation::integrate() {
           as_matrix = clumps_.orientation[c].toRotationMatrix();
         }
         share_drift2 = std::max(share_drift2, place_members<double>(clumps_, c, rot, clumps_.angular_velocity[c], spheres_, &reference));
-
       }
     }
     return share_drift2;

@@ -1,8 +1,9 @@
 #pragma once
-// The numbers of one contact (double, Eigen vectors) or of several contacts at once (one per SIMD
-// lane), behind the same operations, so that a contact law is written once and runs both ways.
-// Every operation is the one the scalar code did, in its order (Eigen sums x + y + z left to right),
-// and the engine is built without fused multiply-adds: a lane gives the bits a scalar run gives.
+// The numbers of one contact or body (double, Eigen vectors) or of several at once (one per SIMD
+// lane), behind the same operations, so that a contact law or the rotation step is written once and
+// runs both ways. Every operation is the one the scalar code did, in its order (Eigen sums x + y + z
+// left to right), and the compiler fuses no multiply-adds (multiply_add fuses where asked): a lane
+// gives the bits a scalar run gives.
 // Branches become selections: both sides are computed, a mask picks one, lane by lane.
 #include <algorithm>
 #include <cmath>

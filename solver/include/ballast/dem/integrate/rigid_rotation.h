@@ -11,7 +11,6 @@
 // a time, one per SIMD lane (lanes.h); one body at a time would leave the CPU waiting on that chain.
 // The step is written once over T (a double or a pack) and gives a lane the bits of one body.
 #include <cstddef>
-#include <type_traits>
 
 #include <Eigen/Core>
 

@@ -126,14 +126,11 @@ template <class T>
     const T last_row = rot[8] * num::component(b, 2) + rot[7] * num::component(b, 1) + rot[6] * num::component(b, 0);
     const VecOf<T> arm{packet_row(0), packet_row(1), last_row};
     const VecOf<T> position = x + arm, velocity = v + num::cross(omega, arm);
-    const auto lane_vector = [](const VecOf<T>& a, std::size_t l) {
-      return Vec3(lane_of(num::component(a, 0), l), lane_of(num::component(a, 1), l), lane_of(num::component(a, 2), l));
-    };
     for (std::size_t l = 0; l < N; ++l) {
       if (m >= count[l]) continue;
-      s.position[sphere[l]] = lane_vector(position, l);
-      s.velocity[sphere[l]] = lane_vector(velocity, l);
-      s.angular_velocity[sphere[l]] = lane_vector(omega, l);
+      s.position[sphere[l]] = lane_of(position, l);
+      s.velocity[sphere[l]] = lane_of(velocity, l);
+      s.angular_velocity[sphere[l]] = lane_of(omega, l);
     }
     if (reference) drift2 = num::max(drift2, num::squared_norm(VecOf<T>(position - vector_of(*reference, sphere))));
   }
@@ -356,7 +353,7 @@ void Simulation::integrate() {
   const double dt = dt_, lambda = damping_;
   const Vec3 g = gravity_;
   const bool damp_gravity = damp_gravity_;
-  constexpr std::size_t batch = rotation_batch;
+  constexpr std::size_t batch = pack_width;  // clumps turned and placed together
   const std::size_t n = clumps_.size();
   const auto chunks = static_cast<std::ptrdiff_t>((n + batch - 1) / batch);
   const std::ptrdiff_t threshold = (parallel_thresholds().bodies + batch - 1) / batch;

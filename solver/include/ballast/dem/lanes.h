@@ -39,7 +39,8 @@ using VecOf = std::conditional_t<std::is_same_v<T, double>, Eigen::Vector3d, V3<
 template <class T>
 using MaskOf = std::conditional_t<std::is_same_v<T, double>, bool, typename Pack::mask_type>;
 
-// How many contacts (or bodies) a T holds; a T whose lane l is at(l); lane l of a T.
+// How many contacts (or bodies) a T holds; a T whose lane l is at(l); lane l of a T or of a
+// vector of them.
 template <class T>
 inline constexpr std::size_t lane_count = std::is_same_v<T, double> ? 1 : pack_width;
 template <class T, class F>
@@ -49,6 +50,8 @@ inline T from_lanes(F&& at) {
 }
 inline double lane_of(double x, std::size_t) { return x; }
 inline double lane_of(const Pack& x, std::size_t l) { return x[l]; }
+inline Eigen::Vector3d lane_of(const Eigen::Vector3d& v, std::size_t) { return v; }
+inline Eigen::Vector3d lane_of(const V3<Pack>& v, std::size_t l) { return {v.x[l], v.y[l], v.z[l]}; }
 
 template <class T>
 inline VecOf<T> zero_vector() {

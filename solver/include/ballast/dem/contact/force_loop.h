@@ -84,20 +84,16 @@ inline T reduced_mass(const T& inverse_mass1, const T& inverse_mass2) {
   return num::select(sum > 0, T(1.0 / sum), T(0));
 }
 
-// Lane l of a pack of contacts takes its numbers from entry at(l) of an array.
-template <class F>
-inline Pack pack_of(F&& at) {
-  return Pack([&](auto l) { return static_cast<double>(at(static_cast<std::size_t>(l))); });
-}
+// Lane l of a pack of contacts takes its vector from entry at(l) of an array.
 template <class F>
 inline V3<Pack> pack3_of(F&& at) {
-  return {pack_of([&](std::size_t l) { return at(l).x(); }), pack_of([&](std::size_t l) { return at(l).y(); }),
-          pack_of([&](std::size_t l) { return at(l).z(); })};
+  return {from_lanes<Pack>([&](std::size_t l) { return at(l).x(); }),
+          from_lanes<Pack>([&](std::size_t l) { return at(l).y(); }),
+          from_lanes<Pack>([&](std::size_t l) { return at(l).z(); })};
 }
-inline Vec3 lane(const V3<Pack>& v, std::size_t l) { return {v.x[l], v.y[l], v.z[l]}; }
 // Lane l takes a[index[l]].
 inline Pack gather(const double* a, const std::uint32_t* index) {
-  return pack_of([&](std::size_t l) { return a[index[l]]; });
+  return from_lanes<Pack>([&](std::size_t l) { return a[index[l]]; });
 }
 inline V3<Pack> gather(const Vec3* a, const std::uint32_t* index) {
   return pack3_of([&](std::size_t l) -> const Vec3& { return a[index[l]]; });
@@ -122,7 +118,7 @@ inline PairConstantsOf<Pack> constants_of(std::span<const PairConstants> table,
   bool one_type = true;
   for (std::size_t l = 1; l < pack_width; ++l) one_type &= type[l] == type[0];
   each_constant([&](double PairConstants::*from, Pack PairConstantsOf<Pack>::*to) {
-    c.*to = one_type ? Pack(table[type[0]].*from) : pack_of([&](std::size_t l) { return table[type[l]].*from; });
+    c.*to = one_type ? Pack(table[type[0]].*from) : from_lanes<Pack>([&](std::size_t l) { return table[type[l]].*from; });
   });
   return c;
 }
@@ -134,15 +130,15 @@ inline ContactStateOf<Pack> state_pack(const PairList& pl, const std::uint32_t* 
   ContactStateOf<Pack> st;
   st.shear_force = pack3_of([&](std::size_t l) -> const Vec3& { return state(l).shear_force; });
   st.normal = pack3_of([&](std::size_t l) -> const Vec3& { return state(l).normal; });
-  st.radius = pack_of([&](std::size_t l) { return state(l).radius; });
-  st.mu = pack_of([&](std::size_t l) { return state(l).mu; });
-  st.yielding = pack_of([&](std::size_t l) { return state(l).yielding; }) != 0;
-  st.sliding = pack_of([&](std::size_t l) { return state(l).sliding; }) != 0;
+  st.radius = from_lanes<Pack>([&](std::size_t l) { return state(l).radius; });
+  st.mu = from_lanes<Pack>([&](std::size_t l) { return state(l).mu; });
+  st.yielding = from_lanes<Pack>([&](std::size_t l) { return state(l).yielding; }) != 0;
+  st.sliding = from_lanes<Pack>([&](std::size_t l) { return state(l).sliding; }) != 0;
   return st;
 }
 inline void keep_lane(ContactState& kept, const ContactStateOf<Pack>& st, const V3<Pack>& normal, std::size_t l) {
-  kept.shear_force = lane(st.shear_force, l);
-  kept.normal = lane(normal, l);
+  kept.shear_force = lane_of(st.shear_force, l);
+  kept.normal = lane_of(normal, l);
   kept.radius = st.radius[l];
   kept.mu = st.mu[l];
   kept.yielding = st.yielding[l];
@@ -274,7 +270,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
               continue;
             }
             detail::keep_lane(kept, st, in.normal, l);
-            const Vec3 fl = detail::lane(f, l), tl = detail::lane(torque_second, l);
+            const Vec3 fl = lane_of(f, l), tl = lane_of(torque_second, l);
             pl.force[p] = fl;
             pl.torque_second[p] = tl;
             if (by_second) {
@@ -285,7 +281,7 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
             pl.normal_stiffness[p] = out.kn[l];
             pl.touching[p] = 1;
             row_force += fl;
-            row_torque += detail::lane(torque_first, l);
+            row_torque += lane_of(torque_first, l);
           }
         }
       }
@@ -356,8 +352,8 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
         for (std::size_t l = 0; l < k; ++l) {
           const std::size_t p = P[l];
           detail::keep_lane(pl.state[p], st, in.normal, l);
-          pl.force[p] = detail::lane(f, l);
-          pl.torque_second[p] = detail::lane(torque, l);
+          pl.force[p] = lane_of(f, l);
+          pl.torque_second[p] = lane_of(torque, l);
           pl.normal_force[p] = out.normal_force[l];
           pl.normal_stiffness[p] = out.kn[l];
         }

@@ -19,9 +19,6 @@
 
 namespace ballast::dem {
 
-// Bodies rotated together by the integrator.
-inline constexpr std::size_t rotation_batch = pack_width;
-
 namespace detail {
 
 // Cayley sub-rotation about body axis k by h L_k / I_k: turns the body-frame L (lk, li, lj) by minus

@@ -3,3 +3,7 @@
 add_executable(dem-bench dem_bench.cpp packing.cpp other_engines.cpp)
 target_link_libraries(dem-bench PRIVATE ballast_solver ballast_geometry CLI11::CLI11 ballast_warnings)
 target_compile_definitions(dem-bench PRIVATE BALLAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# clump-order-bench: the same clumps in layer order and in order of x, timed in turn.
+add_executable(clump-order-bench clump_order_bench.cpp)
+target_link_libraries(clump-order-bench PRIVATE ballast_solver CLI11::CLI11 ballast_warnings)

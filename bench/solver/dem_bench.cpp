@@ -164,7 +164,8 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(work);
     const ballast::Study study = ballast::load_study(config);
     const PackingRecipe recipe;
-    const auto packing_file = work / "packing.h5";
+    // "-x": clumps in order of x (loose_cloud.h); a packing made before in layer order is not reused.
+    const auto packing_file = work / "packing-x.h5";
     {
       const Simulation sim = packing(study, recipe, packing_file);
       std::printf("packing: %zu clumps, %zu spheres, %zu contacts, dt = %g s (%.2f of the Rayleigh step)\n",

@@ -1,7 +1,9 @@
 #include "ballast/dem/geometry/loose_cloud.h"
+#include "ballast/dem/parallel_sizes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "paper_clump.h"
@@ -82,6 +84,23 @@ TEST(GeometryCloud, OrientationsAreSpread) {
   const auto cloud = loose_cloud(t, 3317, kPaperRegion, 5);
   for (const ClumpPose& pose : cloud) mean += pose.orientation * Eigen::Vector3d::UnitX() / cloud.size();
   EXPECT_LT(mean.norm(), 0.06);
+}
+
+// Threads split the engine's clumps by index, so a cloud they will share comes in order of x (one
+// slab of the box each); a smaller one keeps the order it was drawn in, layer by layer, at random
+// sites within a layer (loose_cloud.cpp).
+TEST(GeometryCloud, ACloudThreadsWillShareComesInOrderOfX) {
+  const ClumpTemplate t = build_clump_template(testing::paper_clump());
+  const auto x_order = [](const ClumpPose& a, const ClumpPose& b) { return a.position.x() < b.position.x(); };
+  const auto shared = loose_cloud(t, min_parallel_bodies, kPaperRegion, 7);
+  EXPECT_TRUE(std::is_sorted(shared.begin(), shared.end(), x_order));
+  const auto alone = loose_cloud(t, min_parallel_bodies - 1, kPaperRegion, 7);
+  EXPECT_FALSE(std::is_sorted(alone.begin(), alone.end(), x_order));
+  // Layer by layer: from one clump to the next, z never falls by more than a layer's own spread (a
+  // layer is one pitch, about two enclosing radii, high; in order of x, z falls by up to the cloud's
+  // height).
+  for (std::size_t k = 1; k < alone.size(); ++k)
+    ASSERT_LE(alone[k - 1].position.z(), alone[k].position.z() + 0.03) << k;
 }
 
 TEST(GeometryCloud, FootprintSmallerThanOneClumpIsRejected) {

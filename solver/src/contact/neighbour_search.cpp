@@ -211,6 +211,8 @@ void order_by_second(PairList& spheres, const Incidence& inc) {
     spheres.force_by_second[q] = spheres.force[p];
     spheres.torque_by_second[q] = spheres.torque_second[p];
   }
+  std::fill(spheres.force.begin(), spheres.force.end(), Vec3::Zero());
+  std::fill(spheres.torque_second.begin(), spheres.torque_second.end(), Vec3::Zero());
 }
 
 void index_lists(NeighbourLists& lists, std::size_t sphere_count) {

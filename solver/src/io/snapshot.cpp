@@ -74,10 +74,12 @@ void tilt_from_json(const nlohmann::json& j, WallGroup& g) {
 
 void write_pairs(h5::File& f, const std::string& at, const PairList& pl) {
   const std::size_t n = pl.size();
-  std::vector<Vec3> shear(n), normal(n), rolling(n);
+  std::vector<Vec3> shear(n), normal(n), rolling(n), force(n), torque(n);
   std::vector<double> radius(n), mu(n);
   std::vector<std::uint8_t> yielding(n), sliding(n);
   for (std::size_t p = 0; p < n; ++p) {
+    force[p] = pl.force_at(p);
+    torque[p] = pl.torque_second_at(p);
     shear[p] = pl.state[p].shear_force;
     normal[p] = pl.state[p].normal;
     radius[p] = pl.state[p].radius;
@@ -96,8 +98,8 @@ void write_pairs(h5::File& f, const std::string& at, const PairList& pl) {
   f.write(at + "/yielding", yielding.data(), n);
   f.write(at + "/sliding", sliding.data(), n);
   f.write(at + "/rolling_moment", flat(rolling), n, 3);
-  f.write(at + "/force", flat(pl.force), n, 3);
-  f.write(at + "/torque_second", flat(pl.torque_second), n, 3);
+  f.write(at + "/force", flat(force), n, 3);
+  f.write(at + "/torque_second", flat(torque), n, 3);
   f.write(at + "/normal_force", pl.normal_force.data(), n, 1);
   f.write(at + "/normal_stiffness", pl.normal_stiffness.data(), n, 1);
 }

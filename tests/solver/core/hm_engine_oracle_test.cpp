@@ -62,7 +62,7 @@ TEST_P(HmEngineYadeOracle, EngineEqualsYade) {
     ++touching;
     ASSERT_TRUE(close(pl.normal_force[0], y.normal_force.norm(), p.force));
     for (int a = 0; a < 3; ++a) {  // the engine stores YADE's f, the force on body 1: -(Fn n + Fs)
-      ASSERT_TRUE(close(pl.force[0][a], -(y.normal_force + y.shear_force)[a], p.force)) << a;
+      ASSERT_TRUE(close(pl.force_at(0)[a], -(y.normal_force + y.shear_force)[a], p.force)) << a;
       ASSERT_TRUE(close(pl.state[0].shear_force[a], y.shear_elastic[a], p.force)) << a;
       ASSERT_TRUE(close(pl.state[0].normal[a], y.normal[a], 1.0)) << a;
     }

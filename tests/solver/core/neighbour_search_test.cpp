@@ -1,4 +1,6 @@
 // The neighbour lists against brute force.
+#include <algorithm>
+#include <cstdint>
 #include <set>
 #include <utility>
 
@@ -76,22 +78,34 @@ TEST(SolverNeighbourSearch, EveryTouchingPairIsListedBetweenRebuilds) {
   EXPECT_GT(builds, 5u);
 }
 
-// The gather reads each pair's force and torque on its second sphere from the by-second copies; they
-// must hold exactly what the pair's own slots hold, for every pair, across rebuilds and contact ends.
-TEST(SolverNeighbourSearch, TheBySecondCopiesHoldEachPairsForceAndTorque) {
-  std::size_t touching_seen = 0;
+// The gather adds every listed pair's slot in the order by second sphere, touching or not, so the
+// slots must be that order (each pair once, second spheres ascending) and a pair that does not touch
+// must hold zero there, across rebuilds and contact ends; the list-order slots stay zero.
+TEST(SolverNeighbourSearch, TheBySecondSlotsAreInOrderAndZeroWhereNoPairTouches) {
+  std::size_t touching_seen = 0, apart_seen = 0;
   const std::uint64_t builds = watch_shaking_pile(50, 20, [&](const Simulation& sim) {
     const PairList& pl = sim.sphere_pairs();
     ASSERT_EQ(pl.second_slot.size(), pl.size());
+    std::vector<std::int64_t> second_at(pl.size(), -1);
     for (std::size_t p = 0; p < pl.size(); ++p) {
       const std::uint32_t q = pl.second_slot[p];
       ASSERT_LT(q, pl.size());
-      ASSERT_EQ(pl.force_by_second[q], pl.force[p]) << "pair " << p;
-      ASSERT_EQ(pl.torque_by_second[q], pl.torque_second[p]) << "pair " << p;
-      touching_seen += pl.touching[p];
+      ASSERT_EQ(second_at[q], -1) << "slot " << q << " taken twice";
+      second_at[q] = pl.second[p];
+      ASSERT_EQ(pl.force[p], Vec3::Zero()) << "pair " << p;
+      ASSERT_EQ(pl.torque_second[p], Vec3::Zero()) << "pair " << p;
+      if (pl.touching[p]) {
+        ++touching_seen;
+      } else {
+        ++apart_seen;
+        ASSERT_EQ(pl.force_by_second[q], Vec3::Zero()) << "pair " << p;
+        ASSERT_EQ(pl.torque_by_second[q], Vec3::Zero()) << "pair " << p;
+      }
     }
+    ASSERT_TRUE(std::is_sorted(second_at.begin(), second_at.end()));
   });
   EXPECT_GT(touching_seen, 2000u);
+  EXPECT_GT(apart_seen, 2000u);
   EXPECT_GT(builds, 3u);
 }
 
@@ -108,7 +122,7 @@ TEST(SolverNeighbourSearch, EachRowSumIsItsPairsForcesSummedInListOrder) {
       Vec3 sum = Vec3::Zero();
       bool any = false;
       for (; p < pl.size() && pl.first[p] == i; ++p) {
-        if (pl.touching[p]) sum += pl.force[p];
+        if (pl.touching[p]) sum += pl.force_at(p);
         any = any || pl.touching[p];
       }
       ASSERT_EQ(pl.row_force[i], sum) << "row of sphere " << i;

@@ -271,11 +271,12 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
             }
             detail::keep_lane(kept, st, in.normal, l);
             const Vec3 fl = lane_of(f, l), tl = lane_of(torque_second, l);
-            pl.force[p] = fl;
-            pl.torque_second[p] = tl;
             if (by_second) {
               pl.force_by_second[pl.second_slot[p]] = fl;
               pl.torque_by_second[pl.second_slot[p]] = tl;
+            } else {
+              pl.force[p] = fl;
+              pl.torque_second[p] = tl;
             }
             pl.normal_force[p] = out.normal_force[l];
             pl.normal_stiffness[p] = out.kn[l];

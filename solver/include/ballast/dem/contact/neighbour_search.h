@@ -49,8 +49,8 @@ void mark_contacts(PairList& spheres);
 // The incidence of pairs on spheres from lists that are sorted as PairList requires.
 Incidence build_incidence(const PairList& spheres, const PairList& walls, std::size_t sphere_count);
 
-// Sets the sphere pairs' second_slot from the incidence and copies their force and torque_second
-// into the by-second order (PairList).
+// Sets the sphere pairs' second_slot from the incidence and moves their force and torque_second
+// into the by-second order, leaving the list-order slots zero (PairList).
 void order_by_second(PairList& spheres, const Incidence& inc);
 
 // Everything derived from the lists and their states: mark_contacts, the incidence, the by-second

@@ -18,7 +18,9 @@ struct PairList {
   std::vector<std::uint32_t> first, second;
   std::vector<std::uint32_t> type;       // index into the pair-constant table
   std::vector<ContactState> state;
-  // Last force evaluation; zero where the pair does not touch.
+  // Last force evaluation; zero where the pair does not touch. A list with an order by second
+  // sphere (below) keeps f and torque_second there alone and leaves these two zero: force_at and
+  // torque_second_at read either.
   std::vector<Vec3> force;               // N, on body `first` (YADE's f); body `second` gets -f
   std::vector<Vec3> torque_second;       // N m, on body `second` about its centre
   std::vector<double> normal_force;      // N, >= 0
@@ -37,10 +39,11 @@ struct PairList {
   // benchmark packing's list). Empty cost: split at equal counts. The split never changes a result.
   std::vector<std::uint8_t> touching;
   std::vector<std::uint32_t> cost;
-  // Sphere pairs only: f and torque_second again, at slot second_slot[p] of the order by second
-  // sphere (Incidence::second_pairs), so that the per-sphere gather reads its pairs in sequence
-  // instead of jumping through the list (on dem-bench's packing those jumps were a third of the
-  // gather). The contact pass keeps both copies; zero where the pair does not touch.
+  // Sphere pairs only: f and torque_second at slot second_slot[p] of the order by second sphere
+  // (Incidence::second_pairs), so that the per-sphere gather reads its pairs in sequence instead of
+  // jumping through the list (on dem-bench's packing those jumps were a third of the gather). Zero
+  // where the pair does not touch. Written there only: a second copy in list order cost 1-2 % of a
+  // step.
   std::vector<std::uint32_t> second_slot;
   std::vector<Vec3> force_by_second, torque_by_second;
 
@@ -62,10 +65,14 @@ struct PairList {
     force_by_second.clear();
     torque_by_second.clear();
   }
-  // The torque on `second` of pair p changes: both copies follow (modifiers that add a moment).
+  const Vec3& force_at(std::size_t p) const { return second_slot.empty() ? force[p] : force_by_second[second_slot[p]]; }
+  const Vec3& torque_second_at(std::size_t p) const {
+    return second_slot.empty() ? torque_second[p] : torque_by_second[second_slot[p]];
+  }
+  // The torque on `second` of pair p changes (modifiers that add a moment).
   void add_torque_second(std::size_t p, const Vec3& m) {
-    torque_second[p] += m;
-    if (!second_slot.empty()) torque_by_second[second_slot[p]] += m;
+    if (second_slot.empty()) torque_second[p] += m;
+    else torque_by_second[second_slot[p]] += m;
   }
 };
 

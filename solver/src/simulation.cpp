@@ -301,7 +301,7 @@ void Simulation::rebuild() {
       spheres_, placed, groups_, skin(), [this](std::uint32_t i, std::uint32_t j) { return sphere_pair_type(i, j); },
       [this](std::uint32_t w, std::uint32_t s) { return wall_pair_type(w, s); }, lists_);
   lists_dirty_ = false;
-  sphere_drift_ = 0;
+  drift_ = {};
 }
 
 void Simulation::sum_wall_groups(std::span<const PlacedWall> placed) {
@@ -358,8 +358,9 @@ void Simulation::integrate() {
   const auto chunks = static_cast<std::ptrdiff_t>((n + batch - 1) / batch);
   const std::ptrdiff_t threshold = (parallel_thresholds().bodies + batch - 1) / batch;
   const std::vector<Vec3>& reference = lists_.reference.sphere_position;
-  const double drift2 = max_over_shares(chunks, chunks >= threshold, [&](std::ptrdiff_t first, std::ptrdiff_t last) {
-    double share_drift2 = 0;
+  TwoLargest drift2;
+  for_shares(chunks, chunks >= threshold, [&](std::ptrdiff_t first, std::ptrdiff_t last) {
+    TwoLargest share_drift2;
     for (std::ptrdiff_t chunk = first; chunk < last; ++chunk) {
       const std::size_t c0 = static_cast<std::size_t>(chunk) * batch, c1 = std::min(n, c0 + batch);
       bool all_dynamic = true;
@@ -401,7 +402,7 @@ void Simulation::integrate() {
         const detail::FreeStep<Pack> turned = free_rotation<Pack>(clumps_, c0, dt);
         const V3<Pack> omega{turned.angular_velocity[0], turned.angular_velocity[1], turned.angular_velocity[2]};
         const Pack drift = place_members<Pack>(clumps_, c0, turned.rotation, omega, spheres_, &reference);
-        share_drift2 = std::max(share_drift2, std::experimental::hmax(drift));
+        for (std::size_t l = 0; l < pack_width; ++l) share_drift2.add(drift[l]);
         continue;
       }
       for (std::size_t c = c0; c < c1; ++c) {
@@ -414,18 +415,23 @@ void Simulation::integrate() {
           Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> as_matrix(rot);
           as_matrix = clumps_.orientation[c].toRotationMatrix();
         }
-        share_drift2 = std::max(share_drift2, place_members<double>(clumps_, c, rot, clumps_.angular_velocity[c], spheres_, &reference));
+        share_drift2.add(place_members<double>(clumps_, c, rot, clumps_.angular_velocity[c], spheres_, &reference));
       }
     }
-    return share_drift2;
+#pragma omp critical(ballast_drift)
+    drift2.add(share_drift2);
   });
-  sphere_drift_ = std::sqrt(drift2);
+  drift_ = {std::sqrt(drift2.first), std::sqrt(drift2.second)};
 }
 
 void Simulation::step() {
   if (!(dt_ > 0)) throw std::logic_error("Simulation::step: set a time step first");
-  if (!lists_dirty_ && sphere_drift_ < 0) sphere_drift_ = largest_sphere_displacement(spheres_, lists_.reference);
-  if (lists_dirty_ || sphere_drift_ > 0.5 * skin() || largest_group_displacement(groups_, lists_.reference) > 0.5 * skin())
+  if (!lists_dirty_ && drift_.first < 0) {
+    const double d = largest_sphere_displacement(spheres_, lists_.reference);
+    drift_ = {d, d};
+  }
+  if (lists_dirty_ || drift_.first + drift_.second > skin() ||
+      drift_.first + largest_group_displacement(groups_, lists_.reference) > skin())
     rebuild();
   const std::vector<PlacedWall> placed = placed_walls();
   const ForceContext ctx{spheres_, placed, table_.constants(), dt_};

@@ -49,6 +49,29 @@ TEST(SolverNeighbourSearch, ListsExactlyThePairsWithinTheSkin) {
   EXPECT_EQ(as_second, pl.size());
 }
 
+// The lists stay complete while the two largest clump displacements since the build add up to at
+// most the skin (TwoLargest): a sphere flying at 10 m/s (10 um a step) at one at rest crosses the
+// 1 mm skin in 100 steps, so about 89 builds over its first 8900 steps, not the 178 that rebuilding
+// at twice the largest displacement gives; and it still meets the other sphere, at about step 9000.
+TEST(SolverNeighbourSearch, OneMovingClumpRebuildsTheListsOncePerSkinOfTravel) {
+  Simulation sim("hertz_mindlin");
+  const auto m = sim.add_material(testing::calcite());
+  const double r = 5e-3;
+  sim.add_sphere(Vec3(0, 0, 0), r, m);
+  sim.add_sphere(Vec3(2 * r + 0.09, 0, 0), r, m, {.velocity = Vec3(-10, 0, 0)});
+  sim.set_skin(1e-3);
+  sim.set_time_step(1e-6);
+  sim.run(8900);
+  EXPECT_GE(sim.list_builds(), 87u);
+  EXPECT_LE(sim.list_builds(), 91u);
+  double most = 0;
+  for (int k = 0; k < 300; ++k) {
+    sim.step();
+    if (sim.sphere_pairs().size() == 1) most = std::max(most, sim.sphere_pairs().normal_force[0]);
+  }
+  EXPECT_GT(most, 100.0);  // N: a 10 m/s Hertz impact of 5 mm calcite spheres peaks in the kN
+}
+
 // A shaking pile, looked at every `steps` steps, `samples` times; returns the number of list builds.
 template <class Look>
 std::uint64_t watch_shaking_pile(int samples, int steps, Look look) {

@@ -150,9 +150,10 @@ class Simulation {
   std::vector<WallGroup> groups_;
   NeighbourLists lists_;
   bool lists_dirty_ = true;
-  // Largest sphere displacement since the last build, measured as the integrator moves them;
-  // negative when unknown (after loading), then measured before the next step.
-  double sphere_drift_ = -1;
+  // The two largest clump displacements since the last build (TwoLargest), measured as the
+  // integrator moves them; negative when unknown (after loading), then both taken as the largest
+  // sphere displacement before the next step.
+  TwoLargest drift_{-1, -1};
   double skin_ = 0;
   double dt_ = 0;
   Vec3 gravity_ = Vec3::Zero();

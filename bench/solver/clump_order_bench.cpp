@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "threads of both engines")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--steps", steps, "timed steps per round and engine")->capture_default_str();
   app.add_option("--warmup", warmup, "untimed steps first, in which the contacts form")->capture_default_str();
-  app.add_option("--rounds", rounds, "rounds, each timing both engines in turn")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--rounds", rounds, "rounds, each timing both engines in turn")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     omp_set_num_threads(threads);

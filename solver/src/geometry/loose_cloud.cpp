@@ -51,15 +51,15 @@ std::vector<ClumpPose> loose_cloud(const ClumpTemplate& clump, int count, const 
       cloud.push_back(pose);
     }
   }
-  // Along x where the engine's threads will share the clumps (parallel_sizes.h): they split them by index,
-  // so each then gets a slab of the box across its full height, the same for its contact rows and
-  // its bodies, with an equal part of the denser lower layers. A clump falls nearly straight, so the
-  // settled specimen keeps the order. Layer by layer, a thread's bodies and contact rows had
-  // differed, and each waited for cache lines the other had written (a line takes about 0.2 us from
-  // one core of this machine to the other). dem-bench's packing with its clumps added again in x
-  // order ran a median 1.10 times as fast on two threads as in layer order (24 alternated runs,
-  // 0.88-1.26), and 0.98-0.99 times on one (2026-12-24). A smaller cloud runs on one thread and keeps
-  // the order it was drawn in, and with it its numbers.
+  // Along x where the engine's threads will share the clumps (parallel_sizes.h): they split them
+  // by index, so each then gets a slab of the box across its full height, the same for its contact
+  // rows and its bodies, with an equal part of the denser lower layers. A clump falls nearly
+  // straight, so the settled specimen keeps the order. Layer by layer, a thread's bodies and
+  // contact rows had differed, and each waited for cache lines the other had written (a line takes
+  // about 0.2 us from one core of this machine to the other). dem-bench's packing with its clumps
+  // added again in x order ran a median 1.10 times as fast on two threads as in layer order (24
+  // alternated runs, 0.88-1.26), and 0.98-0.99 times on one (2026-12-24; clump-order-bench). A
+  // smaller cloud runs on one thread and keeps the order it was drawn in, and with it its numbers.
   if (count >= min_parallel_bodies)
     std::stable_sort(cloud.begin(), cloud.end(),
                      [](const ClumpPose& a, const ClumpPose& b) { return a.position.x() < b.position.x(); });

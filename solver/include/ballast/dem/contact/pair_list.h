@@ -65,7 +65,9 @@ struct PairList {
     force_by_second.clear();
     torque_by_second.clear();
   }
-  const Vec3& force_at(std::size_t p) const { return second_slot.empty() ? force[p] : force_by_second[second_slot[p]]; }
+  const Vec3& force_at(std::size_t p) const {
+    return second_slot.empty() ? force[p] : force_by_second[second_slot[p]];
+  }
   const Vec3& torque_second_at(std::size_t p) const {
     return second_slot.empty() ? torque_second[p] : torque_by_second[second_slot[p]];
   }

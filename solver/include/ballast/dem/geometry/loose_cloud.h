@@ -23,7 +23,8 @@ struct CloudRegion {
 };
 
 // Fills whole layers from the bottom, the last one at randomly chosen sites; a cloud that threads
-// will share comes in order of x (see loose_cloud.cpp). The same seed gives the same cloud. Throws std::invalid_argument if not one enclosing sphere fits the footprint.
+// will share comes in order of x (see loose_cloud.cpp). The same seed gives the same cloud. Throws
+// std::invalid_argument if not one enclosing sphere fits the footprint.
 std::vector<ClumpPose> loose_cloud(const ClumpTemplate& clump, int count, const CloudRegion& region,
                                    std::uint64_t seed);
 

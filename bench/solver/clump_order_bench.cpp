@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ballast/analysis/statistics.h"
 #include "ballast/dem/simulation.h"
 #include "engine_timing.h"
 
@@ -90,10 +91,8 @@ int main(int argc, char** argv) {
       ratios.push_back(b / a);
       std::printf("%6d %14.3e %14.3e %8.3f\n", r, a, b, b / a);
     }
-    std::sort(ratios.begin(), ratios.end());
-    const std::size_t m = ratios.size();
-    const double median = m % 2 ? ratios[m / 2] : 0.5 * (ratios[m / 2 - 1] + ratios[m / 2]);
-    std::printf("x order / layer order on %d threads: %.3f times (median of %d rounds)\n", threads, median, rounds);
+    std::printf("x order / layer order on %d threads: %.3f times (median of %d rounds)\n", threads,
+                ballast::analysis::median(ratios), rounds);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "clump-order-bench: %s\n", e.what());
     return 1;

@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ballast/analysis/statistics.h"
 #include "engine_timing.h"
 #include "other_engines.h"
 #include "packing.h"
@@ -80,11 +81,6 @@ Row time_ours(const std::filesystem::path& packing_file, const std::string& law,
   return r;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 // Row k of the round whose row k has the median speed (the lower of the middle two).
 std::vector<Row> median_rows(const std::vector<std::vector<Row>>& rounds) {
   std::vector<Row> rows;
@@ -114,7 +110,8 @@ void print_peer_ratios(const std::vector<std::vector<Row>>& rounds, std::size_t 
       each += text;
     }
     std::printf("%s / %s on %d threads: %.1f times (median of %zu rounds: %s)\n", mine->engine.c_str(),
-                first[k].engine.c_str(), first[k].threads, median(ratios), rounds.size(), each.c_str());
+                first[k].engine.c_str(), first[k].threads, ballast::analysis::median(ratios), rounds.size(),
+                each.c_str());
   }
 }
 

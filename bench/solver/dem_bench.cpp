@@ -4,6 +4,7 @@
 // table gives every speed beside ours with the ratio. With --rounds N the whole set runs N times,
 // engine after engine, and each ratio to a peer is the median of the N rounds' ratios: this
 // machine's speed drifts by up to two times within minutes, and a peer's run lasts ten times ours.
+// --packing times another snapshot instead, such as a pre-compacted specimen from make-specimen.
 #include <omp.h>
 
 #include <algorithm>
@@ -54,30 +55,44 @@ std::uint64_t state_hash(const Simulation& sim) {
   return h;
 }
 
+// Our engine on the packing: `repeats` runs of `steps` steps, each from the snapshot after 200
+// untimed steps, timed together. A run of 3000 steps lasts about a second and a peer's ten or
+// twenty, and this machine's speed changes within seconds: repeats let our sample span as long.
 Row time_ours(const std::filesystem::path& packing_file, const std::string& law, const ballast::Study& study,
-              int threads, std::uint64_t steps, double skin, const std::string& split) {
+              int threads, std::uint64_t steps, int repeats, double skin, const std::string& split) {
   omp_set_num_threads(threads);
   parallel_thresholds().balance_by_cost = split == "cost";
-  Simulation sim = Simulation::load_snapshot(packing_file, nullptr, law);
-  if (law == "cdm") sim.set_material(sim.material_id("calcite_hm"), [&] {
-    ballast::Material m = study.material("calcite");
-    m.name = "calcite_hm";  // the packing's name for its ballast
-    return m;
-  }());
-  sim.set_gravity(Vec3(0, 0, -9.81));
-  sim.set_numerical_damping(0.0);
-  if (skin > 0) sim.set_skin(skin);
-  sim.run(200);  // warm caches and lists
-  const std::uint64_t builds = sim.list_builds();
-  Row r{"ballast (" + law + ", split " + split + ")", threads, steps, sim.spheres().size(), {}, {}};
-  r.time = timed([&] { sim.run(steps); });
-  const ContactStatistics st = sim.contact_statistics();
-  r.note = std::to_string(st.contacts) + " contacts, " + std::to_string(sim.sphere_pairs().size() + sim.wall_pairs().size()) +
-           " listed pairs, " + std::to_string(sim.list_builds() - builds) + " list builds, state " + [&] {
-             char hex[17];
-             std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(state_hash(sim)));
-             return std::string(hex);
-           }();
+  Row r{"ballast (" + law + ", split " + split + ")", threads, steps * static_cast<std::uint64_t>(repeats), 0, {}, {}};
+  std::uint64_t hash = 0;
+  for (int k = 0; k < repeats; ++k) {
+    Simulation sim = Simulation::load_snapshot(packing_file, nullptr, law);
+    if (law == "cdm") {  // the ballast gets Calcite's CDM parameters under the packing's name for it
+      const std::uint32_t ballast = sim.spheres().material.front();
+      ballast::Material m = study.material("calcite");
+      m.name = sim.materials()[ballast].name;
+      sim.set_material(ballast, m);
+    }
+    sim.set_gravity(Vec3(0, 0, -9.81));
+    sim.set_numerical_damping(0.0);
+    if (skin > 0) sim.set_skin(skin);
+    sim.run(200);  // warm caches and lists
+    const std::uint64_t builds = sim.list_builds();
+    const Timing t = timed([&] { sim.run(steps); });
+    r.time.wall += t.wall;
+    r.time.cpu += t.cpu;
+    if (k > 0 && state_hash(sim) != hash)
+      throw std::runtime_error("repeat " + std::to_string(k + 1) + " of " + law + " on " + std::to_string(threads) +
+                               " threads ended in another state than the first");
+    hash = state_hash(sim);
+    r.spheres = sim.spheres().size();
+    const ContactStatistics st = sim.contact_statistics();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+    r.note = std::to_string(st.contacts) + " contacts, " +
+             std::to_string(sim.sphere_pairs().size() + sim.wall_pairs().size()) + " listed pairs, " +
+             std::to_string(sim.list_builds() - builds) + " list builds, state " + hex;
+  }
+  if (repeats > 1) r.note = std::to_string(repeats) + " runs of " + std::to_string(steps) + " steps, each " + r.note;
   return r;
 }
 
@@ -135,13 +150,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> laws{"hertz_mindlin"};
   bool yade = false, liggghts = false;
   double skin = 0;
-  int rounds = 1;
+  int rounds = 1, repeats = 1;
   std::vector<std::string> splits{"cost"};
+  std::filesystem::path given_packing;
   app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
   app.add_option("--config", config, "study configuration (clump, box, materials)")->capture_default_str();
   app.add_option("--steps", steps, "timed steps per run")->capture_default_str();
   app.add_option("--threads", threads, "thread counts to time")->delimiter(',')->capture_default_str();
   app.add_option("--laws", laws, "contact laws to time (hertz_mindlin, cdm)")->delimiter(',')->capture_default_str();
+  app.add_option("--packing", given_packing,
+                 "time this snapshot (a make-specimen output, say) instead of the work directory's packing; "
+                 "the peers get its clumps, box, materials and step")
+      ->check(CLI::ExistingFile);
   app.add_option("--skin", skin, "Verlet skin of our engine (m); 0: the packing's (0.5 mm)");
   app.add_option("--split", splits,
                  "how threads share the contact pass: cost (equal estimated cost, the engine's default), count "
@@ -156,17 +176,22 @@ int main(int argc, char** argv) {
                  "ratio to a peer is the median of the rounds' ratios")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--repeat", repeats,
+                 "runs of our engine, each of --steps from the packing, timed together as one row; with peers, about "
+                 "as many as make our row last as long as theirs (10-20)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     std::filesystem::create_directories(work);
     const ballast::Study study = ballast::load_study(config);
-    const PackingRecipe recipe;
     // "-x": clumps in order of x (loose_cloud.h); a packing made before in layer order is not reused.
-    const auto packing_file = work / "packing-x.h5";
+    const auto packing_file = given_packing.empty() ? work / "packing-x.h5" : given_packing;
     {
-      const Simulation sim = packing(study, recipe, packing_file);
-      std::printf("packing: %zu clumps, %zu spheres, %zu contacts, dt = %g s (%.2f of the Rayleigh step)\n",
-                  sim.clumps().size(), sim.spheres().size(), sim.contact_statistics().contacts, sim.time_step(),
+      const Simulation sim =
+          given_packing.empty() ? packing(study, PackingRecipe{}, packing_file) : Simulation::load_snapshot(packing_file);
+      std::printf("packing %s: %zu clumps, %zu spheres, %zu contacts, dt = %g s (%.2f of the Rayleigh step)\n",
+                  packing_file.c_str(), sim.clumps().size(), sim.spheres().size(), sim.contact_statistics().contacts, sim.time_step(),
                   sim.time_step() / sim.stable_time_step().limit);
     }
     const Simulation sim = Simulation::load_snapshot(packing_file);
@@ -177,7 +202,7 @@ int main(int argc, char** argv) {
       for (const auto& law : laws)
         for (int t : threads)
           for (const auto& split : splits) {
-            rows.push_back(time_ours(packing_file, law, study, t, steps, skin, split));
+            rows.push_back(time_ours(packing_file, law, study, t, steps, repeats, skin, split));
             std::fprintf(stderr, "  round %d: %s, %d threads, split by %s: %.3e sphere-steps/s\n", round, law.c_str(), t,
                          split.c_str(), rows.back().rate());
           }

@@ -4,7 +4,7 @@
 // table gives every speed beside ours with the ratio. With --rounds N the whole set runs N times,
 // engine after engine, and each ratio to a peer is the median of the N rounds' ratios: this
 // machine's speed drifts by up to two times within minutes, and a peer's run lasts ten times ours.
-// --packing times another snapshot instead, such as a pre-compacted specimen from make-specimen.
+// --packing times another snapshot instead, such as a specimen at rest (specimen_at_rest.sh).
 #include <omp.h>
 
 #include <algorithm>
@@ -80,10 +80,11 @@ Row time_ours(const std::filesystem::path& packing_file, const std::string& law,
     const Timing t = timed([&] { sim.run(steps); });
     r.time.wall += t.wall;
     r.time.cpu += t.cpu;
-    if (k > 0 && state_hash(sim) != hash)
+    const std::uint64_t ended = state_hash(sim);
+    if (k > 0 && ended != hash)
       throw std::runtime_error("repeat " + std::to_string(k + 1) + " of " + law + " on " + std::to_string(threads) +
                                " threads ended in another state than the first");
-    hash = state_hash(sim);
+    hash = ended;
     r.spheres = sim.spheres().size();
     const ContactStatistics st = sim.contact_statistics();
     char hex[17];
@@ -188,11 +189,17 @@ int main(int argc, char** argv) {
     // "-x": clumps in order of x (loose_cloud.h); a packing made before in layer order is not reused.
     const auto packing_file = given_packing.empty() ? work / "packing-x.h5" : given_packing;
     {
-      const Simulation sim =
-          given_packing.empty() ? packing(study, PackingRecipe{}, packing_file) : Simulation::load_snapshot(packing_file);
+      const Simulation sim = given_packing.empty() ? packing(study, PackingRecipe{}, packing_file)
+                                                   : Simulation::load_snapshot(packing_file);
+      // The peers' inputs take the ballast from the first sphere and the steel and box from the walls.
+      if (sim.spheres().size() == 0 || sim.walls().empty())
+        throw std::runtime_error(packing_file.string() +
+                                 ": a packing needs spheres and the walls of its box; this one has " +
+                                 std::to_string(sim.spheres().size()) + " spheres and " +
+                                 std::to_string(sim.walls().size()) + " walls");
       std::printf("packing %s: %zu clumps, %zu spheres, %zu contacts, dt = %g s (%.2f of the Rayleigh step)\n",
-                  packing_file.c_str(), sim.clumps().size(), sim.spheres().size(), sim.contact_statistics().contacts, sim.time_step(),
-                  sim.time_step() / sim.stable_time_step().limit);
+                  packing_file.c_str(), sim.clumps().size(), sim.spheres().size(), sim.contact_statistics().contacts,
+                  sim.time_step(), sim.time_step() / sim.stable_time_step().limit);
     }
     const Simulation sim = Simulation::load_snapshot(packing_file);
     std::vector<std::vector<Row>> by_round;

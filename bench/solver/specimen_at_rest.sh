@@ -3,7 +3,7 @@
 # (3317 clumps, settling and ten pre-compaction cycles), then 60 ms under gravity with damping 0.3
 # and no plate load. make-specimen stops at the last lift-off of the plate, while the specimen is
 # still springing back (975 contacts, 4938 a few thousand steps later); at rest it has about 10,300.
-# About 11 minutes on two cores.
+# At most 11 minutes on two cores (645 s with builds running beside it).
 #
 #   bench/solver/specimen_at_rest.sh [OUT_DIR] [BUILD]
 #

@@ -161,8 +161,7 @@ int main(int argc, char** argv) {
   app.add_option("--laws", laws, "contact laws to time (hertz_mindlin, cdm)")->delimiter(',')->capture_default_str();
   app.add_option("--packing", given_packing,
                  "time this snapshot (a specimen at rest from specimen_at_rest.sh, say) instead of the work "
-                 "directory's packing; "
-                 "the peers get its clumps, box, materials and step")
+                 "directory's packing; the peers get its clumps, box, materials and step")
       ->check(CLI::ExistingFile);
   app.add_option("--skin", skin, "Verlet skin of our engine (m); 0: the packing's (0.5 mm)");
   app.add_option("--split", splits,

@@ -61,7 +61,8 @@ std::uint64_t state_hash(const Simulation& sim) {
 Row time_ours(const std::filesystem::path& packing_file, const std::string& law, const ballast::Study& study,
               int threads, std::uint64_t steps, int repeats, double skin, const std::string& split) {
   omp_set_num_threads(threads);
-  parallel_thresholds().balance_by_cost = split == "cost";
+  parallel_thresholds().balance_by_cost = split != "count";
+  parallel_thresholds().balance_by_clock = split == "timed";
   Row r{"ballast (" + law + ", split " + split + ")", threads, steps * static_cast<std::uint64_t>(repeats), 0, {}, {}};
   std::uint64_t hash = 0;
   for (int k = 0; k < repeats; ++k) {
@@ -152,7 +153,7 @@ int main(int argc, char** argv) {
   bool yade = false, liggghts = false;
   double skin = 0;
   int rounds = 1, repeats = 1;
-  std::vector<std::string> splits{"cost"};
+  std::vector<std::string> splits{"timed"};
   std::filesystem::path given_packing;
   app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
   app.add_option("--config", config, "study configuration (clump, box, materials)")->capture_default_str();
@@ -165,10 +166,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--skin", skin, "Verlet skin of our engine (m); 0: the packing's (0.5 mm)");
   app.add_option("--split", splits,
-                 "how threads share the contact pass: cost (equal estimated cost, the engine's default), count "
-                 "(equal pair counts); several are timed side by side")
+                 "how threads share the step's loops: timed (the engine's default: the contact pass starts at "
+                 "equal estimated cost, then every split follows the threads' times), cost (fixed at equal "
+                 "estimated cost), count (fixed at equal counts); several are timed side by side")
       ->delimiter(',')
-      ->check(CLI::IsMember({"cost", "count"}))
+      ->check(CLI::IsMember({"timed", "cost", "count"}))
       ->capture_default_str();
   app.add_flag("--yade", yade, "also time YADE (yade -j<threads>) on the same packing and step");
   app.add_flag("--liggghts", liggghts, "also time LIGGGHTS (mpirun -np <threads>) on the same packing and step");

@@ -359,7 +359,7 @@ void Simulation::integrate() {
   const std::ptrdiff_t threshold = (parallel_thresholds().bodies + batch - 1) / batch;
   const std::vector<Vec3>& reference = lists_.reference.sphere_position;
   TwoLargest drift2;
-  for_shares(chunks, chunks >= threshold, [&](std::ptrdiff_t first, std::ptrdiff_t last) {
+  for_balanced_shares(chunks, chunks >= threshold, integrate_balance_, [&](std::ptrdiff_t first, std::ptrdiff_t last) {
     TwoLargest share_drift2;
     for (std::ptrdiff_t chunk = first; chunk < last; ++chunk) {
       const std::size_t c0 = static_cast<std::size_t>(chunk) * batch, c1 = std::min(n, c0 + batch);

@@ -224,6 +224,8 @@ void index_lists(NeighbourLists& lists, std::size_t sphere_count) {
 void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                    std::span<const WallGroup> groups, double skin, const PairTypeFn& sphere_type,
                    const PairTypeFn& wall_type, NeighbourLists& lists) {
+  // The new lists hold much the same work where it was: the splits carry over.
+  const ShareBalance sphere_balance = lists.spheres.balance, wall_balance = lists.walls.balance;
   if (spheres.size() > 0) {
     const Grid grid = bin(spheres, skin);
     lists.spheres = carry_over(sphere_candidates(spheres, grid, skin), lists.spheres, sphere_type,
@@ -237,6 +239,8 @@ void rebuild_lists(const Spheres& spheres, std::span<const PlacedWall> walls,
                            [](Candidate a, Candidate b) {
                              return a.second < b.second || (a.second == b.second && a.first < b.first);
                            });
+  lists.spheres.balance = sphere_balance;
+  lists.walls.balance = wall_balance;
   index_lists(lists, spheres.size());
   lists.reference.sphere_position = spheres.position;
   lists.reference.group_displacement.resize(groups.size());

@@ -26,6 +26,7 @@
 #include "ballast/dem/model/clumps.h"
 #include "ballast/dem/model/spheres.h"
 #include "ballast/dem/model/walls.h"
+#include "ballast/dem/share_balance.h"
 #include "ballast/dem/time_step.h"
 
 namespace ballast::dem {
@@ -154,6 +155,7 @@ class Simulation {
   // integrator moves them; negative when unknown (after loading), then both taken as the largest
   // sphere displacement before the next step.
   TwoLargest drift_{-1, -1};
+  ShareBalance integrate_balance_;  // how threads split the clumps
   double skin_ = 0;
   double dt_ = 0;
   Vec3 gravity_ = Vec3::Zero();

@@ -170,12 +170,12 @@ inline std::size_t row_start(const PairList& pl, std::size_t q) {
   return q;
 }
 
-// Where thread t of `threads` starts: at the t-th equal share of the list's cost where it has one
-// (and balancing by cost is on), else at the t-th equal share of its pairs.
+// Where thread t of `threads` starts: at the list's balance boundary t of its cost where it has one
+// (and balancing by cost is on), else of its pairs.
 inline std::size_t thread_start(const PairList& pl, std::size_t t, std::size_t threads) {
   const std::size_t n = pl.size();
-  if (pl.cost.size() != n + 1 || !parallel_thresholds().balance_by_cost) return row_start(pl, n * t / threads);
-  const std::uint64_t share = static_cast<std::uint64_t>(pl.cost.back()) * t / threads;
+  if (pl.cost.size() != n + 1 || !parallel_thresholds().balance_by_cost) return row_start(pl, pl.balance.start(n, t, threads));
+  const std::uint64_t share = pl.balance.start(pl.cost.back(), t, threads);
   const auto at = std::lower_bound(pl.cost.begin(), pl.cost.end(), share);
   return row_start(pl, std::min(n, static_cast<std::size_t>(at - pl.cost.begin())));
 }
@@ -192,25 +192,12 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
   // flatten: every helper of the pass inlines into it (GCC left the pack gathers as calls, which
   // made the lanes no faster than one contact at a time).
   const bool team = static_cast<std::ptrdiff_t>(n) >= parallel_thresholds().pairs;
-  on_team(team, [&](std::size_t t, std::size_t threads) __attribute__((flatten)) {
+  on_balanced_team(team, pl.balance, [&](std::size_t t, std::size_t threads) __attribute__((flatten)) {
     const std::size_t begin = detail::thread_start(pl, t, threads), end = detail::thread_start(pl, t + 1, threads);
     if (begin < end) {
-      // Rows are summed in list order; a row without a touching pair sums to zero. `row` is the
-      // sphere whose row is being summed; moving on to sphere `next` writes it and zeroes the rows
-      // in between (all of them this thread's, as its pairs are whole rows).
-      Vec3 row_force = Vec3::Zero(), row_torque = Vec3::Zero();
-      std::uint32_t row = pl.first[begin];
-      const auto move_to_row = [&](std::uint32_t next) {
-        pl.row_force[row] = row_force;
-        pl.row_torque[row] = row_torque;
-        row_force.setZero();
-        row_torque.setZero();
-        for (std::uint32_t r = row + 1; r < next; ++r) {
-          pl.row_force[r].setZero();
-          pl.row_torque[r].setZero();
-        }
-        row = next;
-      };
+      // Rows are summed in list order, from zero; this thread's rows are whole, so it zeroes them.
+      std::fill(pl.row_force.begin() + pl.first[begin], pl.row_force.begin() + pl.first[end - 1] + 1, Vec3::Zero());
+      std::fill(pl.row_torque.begin() + pl.first[begin], pl.row_torque.begin() + pl.first[end - 1] + 1, Vec3::Zero());
       // Most listed pairs neither touch nor touched: they need no square root and no read of their
       // history. Which ones do is found first, for a block of pairs at a time and without a branch
       // (whether a pair touches is as good as random to the branch predictor), then only those are
@@ -259,7 +246,6 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
           const V3<Pack> torque_first = (r1 - 0.5 * in.overlap) * nf, torque_second = (r2 - 0.5 * in.overlap) * nf;
           for (std::size_t l = 0; l < k; ++l) {
             const std::size_t p = P[l];
-            if (I[l] != row) move_to_row(I[l]);
             ContactState& kept = pl.state[p];
             if (in.overlap[l] < 0) {
               if (in_contact(kept)) {  // YADE erases the interaction and its history
@@ -281,12 +267,11 @@ void LawForceLoop<Law>::sphere_pairs(const ForceContext& ctx, PairList& pl) cons
             pl.normal_force[p] = out.normal_force[l];
             pl.normal_stiffness[p] = out.kn[l];
             pl.touching[p] = 1;
-            row_force += fl;
-            row_torque += lane_of(torque_first, l);
+            pl.row_force[I[l]] += fl;
+            pl.row_torque[I[l]] += lane_of(torque_first, l);
           }
         }
       }
-      move_to_row(pl.first[end - 1] + 1);
     }
   });
 }
@@ -300,7 +285,7 @@ void LawForceLoop<Law>::wall_pairs(const ForceContext& ctx, PairList& pl) const 
   // the second thread waiting. The gaps are found pair by pair; the touching pairs then go through
   // the law a pack at a time, as in the sphere pass.
   const bool shared = n >= parallel_thresholds().bodies;
-  for_shares(n, shared, [&](std::ptrdiff_t begin, std::ptrdiff_t end) __attribute__((flatten)) {
+  for_balanced_shares(n, shared, pl.balance, [&](std::ptrdiff_t begin, std::ptrdiff_t end) __attribute__((flatten)) {
     constexpr std::size_t block = 256;
     std::uint32_t hits[block];
     double overlap[block], distance[block];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ballast/dem/contact_law.h"
+#include "ballast/dem/share_balance.h"
 
 namespace ballast::dem {
 
@@ -39,6 +40,8 @@ struct PairList {
   // benchmark packing's list). Empty cost: split at equal counts. The split never changes a result.
   std::vector<std::uint8_t> touching;
   std::vector<std::uint32_t> cost;
+  // How threads split the contact pass over that cost (or over pair counts), moved by the clock.
+  ShareBalance balance;
   // Sphere pairs only: f and torque_second at slot second_slot[p] of the order by second sphere
   // (Incidence::second_pairs), so that the per-sphere gather reads its pairs in sequence instead of
   // jumping through the list (on dem-bench's packing those jumps were a third of the gather). Zero

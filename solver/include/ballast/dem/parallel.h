@@ -46,20 +46,14 @@ void on_team(bool parallel, const Body& body) {
 // body reads its share from `balance`.
 template <class Body>
 void on_balanced_team(bool parallel, ShareBalance& balance, const Body& body) {
-  if (!parallel) {
-    body(std::size_t{0}, std::size_t{1});
-    return;
-  }
   std::size_t team = 1;
-#pragma omp parallel
-  {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num()), threads = static_cast<std::size_t>(omp_get_num_threads());
+  on_team(parallel, [&](std::size_t t, std::size_t threads) {
     const auto start = std::chrono::steady_clock::now();
     body(t, threads);
     balance.record(t, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (t == 0) team = threads;
-  }
-  if (parallel_thresholds().balance_by_clock) balance.update(team);
+  });
+  if (parallel && parallel_thresholds().balance_by_clock) balance.update(team);
 }
 
 // Where share k of `threads` equal contiguous shares of [0, n) starts (k = threads: n).

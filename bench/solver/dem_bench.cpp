@@ -5,12 +5,16 @@
 // engine after engine, and each ratio to a peer is the median of the N rounds' ratios: this
 // machine's speed drifts by up to two times within minutes, and a peer's run lasts ten times ours.
 // --packing times another snapshot instead, such as a specimen at rest (specimen_at_rest.sh).
+// --paired N keeps YADE running and times its steps in N chunks, each right after a run of ours,
+// so that each ratio compares two timings a second or two apart.
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -132,6 +136,74 @@ void print_peer_ratios(const std::vector<std::vector<Row>>& rounds, std::size_t 
   }
 }
 
+struct Interval {
+  double low = 0, high = 0;
+};
+
+// 95 % percentile bootstrap of the mean, with a fixed seed so that a rerun prints the same interval.
+Interval bootstrap_mean(const std::vector<double>& values) {
+  std::mt19937_64 random(12345);
+  std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
+  std::vector<double> means(10000);
+  for (double& m : means) {
+    double sum = 0;
+    for (std::size_t k = 0; k < values.size(); ++k) sum += values[pick(random)];
+    m = sum / static_cast<double>(values.size());
+  }
+  std::sort(means.begin(), means.end());
+  return {means[means.size() / 40], means[means.size() - 1 - means.size() / 40]};
+}
+
+struct PairedSetup {
+  std::filesystem::path packing_file, script;
+  std::uint64_t steps = 0;
+  int repeats = 1, rounds = 1, chunks = 0;
+  double skin = 0;
+  std::string split;
+};
+
+// Each pair: a run of ours (--steps from the packing, --repeat times), then YADE's next chunk of
+// steps / chunks steps, a new YADE process from the packing each round. Over a round YADE's chunks
+// add up to one run of --steps, so the mean of the pairs' ratios estimates the ratio of the two whole
+// runs, each pair timed within seconds of the other.
+void paired_with_yade(const Simulation& packing, const ballast::Study& study, const std::string& law, int threads,
+                      const PairedSetup& p, const std::filesystem::path& work) {
+  std::vector<double> ours, peer, ratios;
+  std::string yade_note, our_note;
+  for (int round = 1; round <= p.rounds; ++round) {
+    omp_set_num_threads(threads);
+    const auto yade = YadeChunks::start(packing, BenchSetup{work, p.steps, 200, threads}, p.script, p.chunks);
+    if (!yade) return;
+    for (int k = 1; k <= p.chunks; ++k) {
+      const Row mine = time_ours(p.packing_file, law, study, threads, p.steps, p.repeats, p.skin, p.split);
+      const OtherRun theirs = yade->next();
+      ours.push_back(mine.rate());
+      peer.push_back(static_cast<double>(theirs.steps) * static_cast<double>(theirs.spheres) / theirs.seconds);
+      ratios.push_back(ours.back() / peer.back());
+      our_note = mine.note;
+      yade_note = theirs.note;
+      std::fprintf(stderr, "  round %d, pair %d of %d: ours %.3e, YADE %.3e sphere-steps/s, ratio %.1f\n", round, k,
+                   p.chunks, ours.back(), peer.back(), ratios.back());
+    }
+  }
+  double mean = 0;
+  for (double r : ratios) mean += r / static_cast<double>(ratios.size());
+  const Interval ci = bootstrap_mean(ratios);
+  const auto [low, high] = std::minmax_element(ratios.begin(), ratios.end());
+  const auto at_least_20 = std::count_if(ratios.begin(), ratios.end(), [](double r) { return r >= 20; });
+  std::printf("\n%s on %d threads, %zu pairs (%d rounds of %d chunks of %llu YADE steps; ours: %s):\n", law.c_str(),
+              threads, ratios.size(), p.rounds, p.chunks,
+              static_cast<unsigned long long>(p.steps / static_cast<std::uint64_t>(p.chunks)), our_note.c_str());
+  std::printf("  ours  median %.3e sphere-steps/s (%.3e-%.3e)\n", ballast::analysis::median(ours),
+              *std::min_element(ours.begin(), ours.end()), *std::max_element(ours.begin(), ours.end()));
+  std::printf("  YADE  median %.3e sphere-steps/s (%.3e-%.3e; last chunk: %s)\n", ballast::analysis::median(peer),
+              *std::min_element(peer.begin(), peer.end()), *std::max_element(peer.begin(), peer.end()),
+              yade_note.c_str());
+  std::printf("  ours / YADE: mean of the pairs %.1f (bootstrap 95 %%: %.1f-%.1f), median %.1f, range %.1f-%.1f, "
+              "%td of %zu pairs at 20 or more\n",
+              mean, ci.low, ci.high, ballast::analysis::median(ratios), *low, *high, at_least_20, ratios.size());
+}
+
 void print(const std::vector<Row>& rows) {
   const double ours = rows.front().rate();
   std::printf("\n%-36s %7s %7s %8s %9s %9s %12s %8s  %s\n", "engine", "threads", "spheres", "steps", "wall [s]",
@@ -152,7 +224,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> laws{"hertz_mindlin"};
   bool yade = false, liggghts = false;
   double skin = 0;
-  int rounds = 1, repeats = 1;
+  int rounds = 1, repeats = 1, paired = 0;
   std::vector<std::string> splits{"timed"};
   std::filesystem::path given_packing;
   app.add_option("--work", work, "directory for the packing and the other engines' inputs")->capture_default_str();
@@ -184,6 +256,10 @@ int main(int argc, char** argv) {
                  "as many as make our row last as long as theirs (10-20)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--paired", paired,
+                 "time YADE in N chunks of --steps / N steps, each right after a run of ours, and print the ratio "
+                 "pair by pair (YADE only; --rounds then starts YADE again from the packing, --liggghts is ignored)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     std::filesystem::create_directories(work);
@@ -204,6 +280,16 @@ int main(int argc, char** argv) {
                   sim.time_step(), sim.time_step() / sim.stable_time_step().limit);
     }
     const Simulation sim = Simulation::load_snapshot(packing_file);
+    const auto yade_script = std::filesystem::path(BALLAST_SOURCE_DIR) / "bench/solver/yade_bench.py";
+    if (paired > 0) {
+      if (steps % static_cast<std::uint64_t>(paired) != 0)
+        throw std::runtime_error("--paired " + std::to_string(paired) + " must divide --steps " + std::to_string(steps));
+      const PairedSetup p{packing_file, yade_script, steps, repeats, rounds, paired, skin, splits.front()};
+      for (const auto& law : laws)
+        for (int t : threads) paired_with_yade(sim, study, law, t, p, work);
+      std::printf("peak memory of this process: %.0f MB\n", peak_memory_mb());
+      return 0;
+    }
     std::vector<std::vector<Row>> by_round;
     std::size_t ours = 0;
     for (int round = 1; round <= rounds; ++round) {
@@ -219,7 +305,7 @@ int main(int argc, char** argv) {
       for (int t : threads) {
         const BenchSetup setup{work, steps, 200, t};
         if (yade)
-          if (const auto r = run_yade(sim, setup, std::filesystem::path(BALLAST_SOURCE_DIR) / "bench/solver/yade_bench.py"))
+          if (const auto r = run_yade(sim, setup, yade_script))
             rows.push_back(Row{"YADE 2023.02a", t, r->steps, r->spheres, {r->seconds, 0}, r->note});
         if (liggghts)
           if (const auto r = run_liggghts(sim, setup))

@@ -7,6 +7,7 @@
 #include <limits>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -38,13 +39,8 @@ nlohmann::json material_json(const Material& m) {
   return {{"young", m.young}, {"poisson", m.poisson}, {"density", m.density}, {"friction", m.friction}};
 }
 
-}  // namespace
-
-std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup, const std::filesystem::path& script) {
-  if (!installed("yade")) {
-    std::fprintf(stderr, "dem-bench: yade not installed, skipped\n");
-    return std::nullopt;
-  }
+// yade_bench.py's input: the packing, the step, the steps to time and, for chunks > 0, their chunks.
+std::filesystem::path write_yade_input(const Simulation& sim, const BenchSetup& setup, int chunks) {
   nlohmann::json j;
   j["ballast"] = material_json(ballast_of(sim));
   j["steel"] = material_json(steel_of(sim));
@@ -64,10 +60,31 @@ std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup,
     j["velocity"].push_back({c.velocity[k].x(), c.velocity[k].y(), c.velocity[k].z()});
     j["angular_momentum"].push_back({c.angular_momentum[k].x(), c.angular_momentum[k].y(), c.angular_momentum[k].z()});
   }
-  const auto input = setup.work / "yade_packing.json", log = setup.work / "yade.log";
+  j["chunks"] = chunks;
+  const auto input = setup.work / "yade_packing.json";
   std::ofstream(input) << std::setprecision(17) << j.dump();
-  const std::string command = "yade -j" + std::to_string(setup.threads) + " -n -x " + script.string() + " " +
-                              input.string() + " > " + log.string() + " 2>&1";
+  return input;
+}
+
+bool yade_installed() {
+  if (installed("yade")) return true;
+  std::fprintf(stderr, "dem-bench: yade not installed, skipped\n");
+  return false;
+}
+
+std::vector<std::string> yade_command(const BenchSetup& setup, const std::filesystem::path& script,
+                                      const std::filesystem::path& input) {
+  return {"yade", "-j" + std::to_string(setup.threads), "-n", "-x", script.string(), input.string()};
+}
+
+}  // namespace
+
+std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup, const std::filesystem::path& script) {
+  if (!yade_installed()) return std::nullopt;
+  const auto input = write_yade_input(sim, setup, 0), log = setup.work / "yade.log";
+  std::string command;
+  for (const std::string& a : yade_command(setup, script, input)) command += a + " ";
+  command += "> " + log.string() + " 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::fprintf(stderr, "dem-bench: yade failed, see %s\n", log.c_str());
     return std::nullopt;
@@ -79,6 +96,27 @@ std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup,
     return std::nullopt;
   }
   return OtherRun{std::stod(m[2]), std::stoull(m[1]), std::stoull(m[3]), m[4].str() + " contacts"};
+}
+
+std::unique_ptr<YadeChunks> YadeChunks::start(const Simulation& sim, const BenchSetup& setup,
+                                              const std::filesystem::path& script, int chunks) {
+  if (!yade_installed()) return nullptr;
+  const auto input = write_yade_input(sim, setup, chunks);
+  std::unique_ptr<YadeChunks> y(new YadeChunks(yade_command(setup, script, input), setup.work / "yade-paired.log"));
+  y->process_.await("YADE_READY");
+  return y;
+}
+
+OtherRun YadeChunks::next() {
+  process_.send("run");
+  std::istringstream in(process_.await("YADE_CHUNK"));
+  std::string marker;
+  OtherRun r;
+  std::size_t contacts = 0;
+  in >> marker >> r.steps >> r.seconds >> r.spheres >> contacts;
+  if (!in) throw std::runtime_error("dem-bench: YADE printed a YADE_CHUNK line dem-bench cannot read");
+  r.note = std::to_string(contacts) + " contacts";
+  return r;
 }
 
 std::optional<OtherRun> run_liggghts(const Simulation& sim, const BenchSetup& setup) {

@@ -2,10 +2,12 @@
 // The benchmark packing handed to YADE and LIGGGHTS, and their timings read back. Each engine gets the
 // same clumps (member centres and radii), box walls, materials, time step, gravity and step count.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "ballast/dem/simulation.h"
+#include "peer_process.h"
 
 namespace ballast::dem::bench {
 
@@ -26,6 +28,20 @@ struct BenchSetup {
 // is not installed or its run fails.
 std::optional<OtherRun> run_yade(const Simulation& packing, const BenchSetup& setup,
                                  const std::filesystem::path& script);
+
+// YADE on the same input, kept running and timed a chunk of steps / chunks steps at a time, each
+// when next() asks for it: dem-bench --paired runs ours between the chunks.
+class YadeChunks {
+ public:
+  // nullptr (with the reason on stderr) if YADE is not installed; throws if it fails to start.
+  static std::unique_ptr<YadeChunks> start(const Simulation& packing, const BenchSetup& setup,
+                                           const std::filesystem::path& script, int chunks);
+  OtherRun next();
+
+ private:
+  explicit YadeChunks(const std::vector<std::string>& argv, const std::filesystem::path& log) : process_(argv, log) {}
+  PeerProcess process_;
+};
 
 // Runs LIGGGHTS 3.8 under `mpirun -np <threads>` with the clumps as rigid bodies (fix rigid over
 // molecules); nullopt if LIGGGHTS or MPI is missing or the run fails.

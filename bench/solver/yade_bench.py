@@ -5,6 +5,9 @@
 # research/contact-laws.md section 1 (Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
 # walls with hertzian=True), no contact damping, NewtonIntegrator without numerical damping.
 # Prints one line "YADE_RESULT steps seconds spheres contacts".
+# With "chunks" in the packing file (dem-bench --paired) it times the steps in that many chunks
+# instead, each when a line "run" arrives on its standard input, and answers each with
+# "YADE_CHUNK steps seconds spheres contacts"; "YADE_READY spheres" says the warm-up is done.
 import json
 import math
 import sys
@@ -46,7 +49,17 @@ O.engines = [
 ]
 O.dt = data["dt"]
 O.run(data["warmup"], True)
-t0 = time.time()
-O.run(data["steps"], True)
-elapsed = time.time() - t0
-print("YADE_RESULT", data["steps"], elapsed, spheres, O.interactions.countReal(), flush=True)
+chunks = data.get("chunks", 0)
+if chunks:
+    print("YADE_READY", spheres, flush=True)
+    chunk = data["steps"] // chunks
+    while sys.stdin.readline().strip() == "run":
+        t0 = time.perf_counter()
+        O.run(chunk, True)
+        elapsed = time.perf_counter() - t0
+        print("YADE_CHUNK", chunk, elapsed, spheres, O.interactions.countReal(), flush=True)
+else:
+    t0 = time.time()
+    O.run(data["steps"], True)
+    elapsed = time.time() - t0
+    print("YADE_RESULT", data["steps"], elapsed, spheres, O.interactions.countReal(), flush=True)

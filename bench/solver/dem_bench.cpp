@@ -5,8 +5,8 @@
 // engine after engine, and each ratio to a peer is the median of the N rounds' ratios: this
 // machine's speed drifts by up to two times within minutes, and a peer's run lasts ten times ours.
 // --packing times another snapshot instead, such as a specimen at rest (specimen_at_rest.sh).
-// --paired N keeps YADE running and times its steps in N chunks, each right after a run of ours,
-// so that each ratio compares two timings a second or two apart.
+// --paired N keeps the peers running and times their steps in N chunks, each right after a run of
+// ours, so that each ratio compares two timings a second or two apart.
 #include <omp.h>
 
 #include <algorithm>
@@ -155,53 +155,83 @@ Interval bootstrap_mean(const std::vector<double>& values) {
 }
 
 struct PairedSetup {
-  std::filesystem::path packing_file, script;
+  std::filesystem::path packing_file, yade_script, work;
+  bool yade = false, liggghts = false;
   std::uint64_t steps = 0;
   int repeats = 1, rounds = 1, chunks = 0;
   double skin = 0;
   std::string split;
 };
 
-// Each pair: a run of ours (--steps from the packing, --repeat times), then YADE's next chunk of
-// steps / chunks steps, a new YADE process from the packing each round. Over a round YADE's chunks
-// add up to one run of --steps, so the mean of the pairs' ratios estimates the ratio of the two whole
-// runs, each pair timed within seconds of the other.
-void paired_with_yade(const Simulation& packing, const ballast::Study& study, const std::string& law, int threads,
-                      const PairedSetup& p, const std::filesystem::path& work) {
+// One peer's side of the pairs: its speed in each chunk and ours in the run just before it.
+struct PairedPeer {
+  std::string name, note;
+  double target = 0;  // the ratio the issue asks for (20 times YADE); 0: none
   std::vector<double> ours, peer, ratios;
-  std::string yade_note, our_note;
+};
+
+void print_pairs(const PairedPeer& p, const std::string& our_note, const PairedSetup& setup) {
+  double mean = 0;
+  for (double r : p.ratios) mean += r / static_cast<double>(p.ratios.size());
+  const Interval ci = bootstrap_mean(p.ratios);
+  const auto [low, high] = std::minmax_element(p.ratios.begin(), p.ratios.end());
+  std::printf("\nours / %s, %zu pairs (%d rounds of %d chunks of %llu steps; ours: %s):\n", p.name.c_str(),
+              p.ratios.size(), setup.rounds, setup.chunks,
+              static_cast<unsigned long long>(setup.steps / static_cast<std::uint64_t>(setup.chunks)), our_note.c_str());
+  std::printf("  ours  median %.3e sphere-steps/s (%.3e-%.3e)\n", ballast::analysis::median(p.ours),
+              *std::min_element(p.ours.begin(), p.ours.end()), *std::max_element(p.ours.begin(), p.ours.end()));
+  std::printf("  peer  median %.3e sphere-steps/s (%.3e-%.3e; last chunk: %s)\n", ballast::analysis::median(p.peer),
+              *std::min_element(p.peer.begin(), p.peer.end()), *std::max_element(p.peer.begin(), p.peer.end()),
+              p.note.c_str());
+  std::printf("  ratio: mean of the pairs %.1f (bootstrap 95 %%: %.1f-%.1f), median %.1f, range %.1f-%.1f", mean, ci.low,
+              ci.high, ballast::analysis::median(p.ratios), *low, *high);
+  if (p.target > 0)
+    std::printf(", %td of %zu pairs at %g or more",
+                std::count_if(p.ratios.begin(), p.ratios.end(), [&](double r) { return r >= p.target; }), p.ratios.size(),
+                p.target);
+  std::printf("\n");
+}
+
+// Each pair: a run of ours (--steps from the packing, --repeat times), then each peer's next chunk
+// of steps / chunks steps, new peer processes from the packing each round. Over a round a peer's
+// chunks add up to one run of --steps, so the mean of the pairs' ratios estimates the ratio of the
+// two whole runs, each pair timed within seconds.
+void paired_with_peers(const Simulation& packing, const ballast::Study& study, const std::string& law, int threads,
+                       const PairedSetup& p) {
+  std::vector<PairedPeer> sides;
+  std::string our_note;
   for (int round = 1; round <= p.rounds; ++round) {
-    omp_set_num_threads(threads);
-    const auto yade = YadeChunks::start(packing, BenchSetup{work, p.steps, 200, threads}, p.script, p.chunks);
-    if (!yade) return;
+    const BenchSetup setup{p.work, p.steps, 200, threads};
+    std::vector<std::unique_ptr<ChunkedPeer>> peers;
+    std::vector<double> targets;
+    const auto add = [&](std::unique_ptr<ChunkedPeer> peer, double target) {
+      if (!peer) return;
+      peers.push_back(std::move(peer));
+      targets.push_back(target);
+    };
+    if (p.yade) add(ChunkedPeer::yade(packing, setup, p.yade_script, p.chunks), 20);
+    if (p.liggghts) add(ChunkedPeer::liggghts(packing, setup, p.chunks), 0);
+    if (peers.empty()) return;
+    if (sides.empty())
+      for (std::size_t e = 0; e < peers.size(); ++e) sides.push_back({peers[e]->name(), {}, targets[e], {}, {}, {}});
     for (int k = 1; k <= p.chunks; ++k) {
       const Row mine = time_ours(p.packing_file, law, study, threads, p.steps, p.repeats, p.skin, p.split);
-      const OtherRun theirs = yade->next();
-      ours.push_back(mine.rate());
-      peer.push_back(static_cast<double>(theirs.steps) * static_cast<double>(theirs.spheres) / theirs.seconds);
-      ratios.push_back(ours.back() / peer.back());
       our_note = mine.note;
-      yade_note = theirs.note;
-      std::fprintf(stderr, "  round %d, pair %d of %d: ours %.3e, YADE %.3e sphere-steps/s, ratio %.1f\n", round, k,
-                   p.chunks, ours.back(), peer.back(), ratios.back());
+      std::fprintf(stderr, "  round %d, pair %d of %d: ours %.3e", round, k, p.chunks, mine.rate());
+      for (std::size_t e = 0; e < peers.size(); ++e) {
+        const OtherRun theirs = peers[e]->next();
+        PairedPeer& side = sides[e];
+        side.ours.push_back(mine.rate());
+        side.peer.push_back(static_cast<double>(theirs.steps) * static_cast<double>(theirs.spheres) / theirs.seconds);
+        side.ratios.push_back(side.ours.back() / side.peer.back());
+        side.note = theirs.note;
+        std::fprintf(stderr, ", %s %.3e (%.1f)", side.name.c_str(), side.peer.back(), side.ratios.back());
+      }
+      std::fprintf(stderr, " sphere-steps/s\n");
     }
   }
-  double mean = 0;
-  for (double r : ratios) mean += r / static_cast<double>(ratios.size());
-  const Interval ci = bootstrap_mean(ratios);
-  const auto [low, high] = std::minmax_element(ratios.begin(), ratios.end());
-  const auto at_least_20 = std::count_if(ratios.begin(), ratios.end(), [](double r) { return r >= 20; });
-  std::printf("\n%s on %d threads, %zu pairs (%d rounds of %d chunks of %llu YADE steps; ours: %s):\n", law.c_str(),
-              threads, ratios.size(), p.rounds, p.chunks,
-              static_cast<unsigned long long>(p.steps / static_cast<std::uint64_t>(p.chunks)), our_note.c_str());
-  std::printf("  ours  median %.3e sphere-steps/s (%.3e-%.3e)\n", ballast::analysis::median(ours),
-              *std::min_element(ours.begin(), ours.end()), *std::max_element(ours.begin(), ours.end()));
-  std::printf("  YADE  median %.3e sphere-steps/s (%.3e-%.3e; last chunk: %s)\n", ballast::analysis::median(peer),
-              *std::min_element(peer.begin(), peer.end()), *std::max_element(peer.begin(), peer.end()),
-              yade_note.c_str());
-  std::printf("  ours / YADE: mean of the pairs %.1f (bootstrap 95 %%: %.1f-%.1f), median %.1f, range %.1f-%.1f, "
-              "%td of %zu pairs at 20 or more\n",
-              mean, ci.low, ci.high, ballast::analysis::median(ratios), *low, *high, at_least_20, ratios.size());
+  std::printf("\n%s on %d threads:", law.c_str(), threads);
+  for (const PairedPeer& side : sides) print_pairs(side, our_note, p);
 }
 
 void print(const std::vector<Row>& rows) {
@@ -257,8 +287,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--paired", paired,
-                 "time YADE in N chunks of --steps / N steps, each right after a run of ours, and print the ratio "
-                 "pair by pair (YADE only; --rounds then starts YADE again from the packing, --liggghts is ignored)")
+                 "keep the peers (--yade, --liggghts) running and time their --steps in N chunks, each right after a "
+                 "run of ours, and print the ratios pair by pair; --rounds then starts the peers again from the packing")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
@@ -282,11 +312,12 @@ int main(int argc, char** argv) {
     const Simulation sim = Simulation::load_snapshot(packing_file);
     const auto yade_script = std::filesystem::path(BALLAST_SOURCE_DIR) / "bench/solver/yade_bench.py";
     if (paired > 0) {
+      if (!yade && !liggghts) throw std::runtime_error("--paired times peers: give --yade, --liggghts or both");
       if (steps % static_cast<std::uint64_t>(paired) != 0)
         throw std::runtime_error("--paired " + std::to_string(paired) + " must divide --steps " + std::to_string(steps));
-      const PairedSetup p{packing_file, yade_script, steps, repeats, rounds, paired, skin, splits.front()};
+      const PairedSetup p{packing_file, yade_script, work, yade, liggghts, steps, repeats, rounds, paired, skin, splits.front()};
       for (const auto& law : laws)
-        for (int t : threads) paired_with_yade(sim, study, law, t, p, work);
+        for (int t : threads) paired_with_peers(sim, study, law, t, p);
       std::printf("peak memory of this process: %.0f MB\n", peak_memory_mb());
       return 0;
     }

@@ -77,60 +77,21 @@ std::vector<std::string> yade_command(const BenchSetup& setup, const std::filesy
   return {"yade", "-j" + std::to_string(setup.threads), "-n", "-x", script.string(), input.string()};
 }
 
-}  // namespace
-
-std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup, const std::filesystem::path& script) {
-  if (!yade_installed()) return std::nullopt;
-  const auto input = write_yade_input(sim, setup, 0), log = setup.work / "yade.log";
-  std::string command;
-  for (const std::string& a : yade_command(setup, script, input)) command += a + " ";
-  command += "> " + log.string() + " 2>&1";
-  if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "dem-bench: yade failed, see %s\n", log.c_str());
-    return std::nullopt;
-  }
-  std::smatch m;
-  const std::string text = slurp(log);
-  if (!std::regex_search(text, m, std::regex(R"(YADE_RESULT (\d+) ([0-9.eE+-]+) (\d+) (\d+))"))) {
-    std::fprintf(stderr, "dem-bench: no YADE_RESULT in %s\n", log.c_str());
-    return std::nullopt;
-  }
-  return OtherRun{std::stod(m[2]), std::stoull(m[1]), std::stoull(m[3]), m[4].str() + " contacts"};
+bool liggghts_installed() {
+  if (installed("liggghts") && installed("mpirun")) return true;
+  std::fprintf(stderr, "dem-bench: liggghts or mpirun not installed, skipped\n");
+  return false;
 }
 
-std::unique_ptr<YadeChunks> YadeChunks::start(const Simulation& sim, const BenchSetup& setup,
-                                              const std::filesystem::path& script, int chunks) {
-  if (!yade_installed()) return nullptr;
-  const auto input = write_yade_input(sim, setup, chunks);
-  std::unique_ptr<YadeChunks> y(new YadeChunks(yade_command(setup, script, input), setup.work / "yade-paired.log"));
-  y->process_.await("YADE_READY");
-  return y;
-}
-
-OtherRun YadeChunks::next() {
-  process_.send("run");
-  std::istringstream in(process_.await("YADE_CHUNK"));
-  std::string marker;
-  OtherRun r;
-  std::size_t contacts = 0;
-  in >> marker >> r.steps >> r.seconds >> r.spheres >> contacts;
-  if (!in) throw std::runtime_error("dem-bench: YADE printed a YADE_CHUNK line dem-bench cannot read");
-  r.note = std::to_string(contacts) + " contacts";
-  return r;
-}
-
-std::optional<OtherRun> run_liggghts(const Simulation& sim, const BenchSetup& setup) {
-  if (!installed("liggghts") || !installed("mpirun")) {
-    std::fprintf(stderr, "dem-bench: liggghts or mpirun not installed, skipped\n");
-    return std::nullopt;
-  }
+// The packing as LIGGGHTS data and an input that sets it up, without a run.
+std::filesystem::path write_liggghts_input(const Simulation& sim, const BenchSetup& setup) {
   const Spheres& s = sim.spheres();
   const Material& b = ballast_of(sim);
   const Material& w = steel_of(sim);
   const Vec3 box = box_of(sim);
   double top = 0;
   for (const Vec3& x : s.position) top = std::max(top, x.z());
-  const auto data = setup.work / "liggghts.data", input = setup.work / "liggghts.in", log = setup.work / "liggghts.log";
+  const auto data = setup.work / "liggghts.data", input = setup.work / "liggghts.in";
   {
     std::ofstream d(data);
     d << std::setprecision(17) << "dem-bench packing\n\n" << s.size() << " atoms\n2 atom types\n\n"
@@ -160,21 +121,110 @@ std::optional<OtherRun> run_liggghts(const Simulation& sim, const BenchSetup& se
        << "fix wy1 all wall/gran model hertz tangential history primitive type 2 yplane " << box.y() << "\n"
        << "fix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n"
        << "fix clumps all rigid molecule\n"
-       << "thermo 1000\n"
-       << "run " << setup.warmup << "\nrun " << setup.steps << "\n";
+       << "thermo 1000\n";
   }
-  const std::string command = "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(setup.threads) +
-                              " liggghts -echo none -log none -in " + input.string() + " > " + log.string() + " 2>&1";
+  return input;
+}
+
+std::vector<std::string> liggghts_command(const BenchSetup& setup) {
+  return {"mpirun", "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(setup.threads),
+          "liggghts", "-echo", "none", "-log", "none"};
+}
+
+const std::regex& liggghts_loop_line() {
+  static const std::regex loop(R"(Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms)");
+  return loop;
+}
+
+OtherRun liggghts_loop(const std::smatch& m) {
+  return OtherRun{std::stod(m[1]), std::stoull(m[3]), std::stoull(m[4]), "fix rigid, MPI ranks"};
+}
+
+OtherRun read_yade_chunk(const std::string& line) {
+  std::istringstream in(line);
+  std::string marker;
+  OtherRun r;
+  std::size_t contacts = 0;
+  in >> marker >> r.steps >> r.seconds >> r.spheres >> contacts;
+  if (!in) throw std::runtime_error("dem-bench: cannot read YADE's line '" + line + "'");
+  r.note = std::to_string(contacts) + " contacts";
+  return r;
+}
+
+OtherRun read_liggghts_chunk(const std::string& line) {
+  std::smatch m;
+  if (!std::regex_search(line, m, liggghts_loop_line()))
+    throw std::runtime_error("dem-bench: cannot read LIGGGHTS's line '" + line + "'");
+  return liggghts_loop(m);
+}
+
+}  // namespace
+
+std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup, const std::filesystem::path& script) {
+  if (!yade_installed()) return std::nullopt;
+  const auto input = write_yade_input(sim, setup, 0), log = setup.work / "yade.log";
+  std::string command;
+  for (const std::string& a : yade_command(setup, script, input)) command += a + " ";
+  command += "> " + log.string() + " 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    std::fprintf(stderr, "dem-bench: yade failed, see %s\n", log.c_str());
+    return std::nullopt;
+  }
+  std::smatch m;
+  const std::string text = slurp(log);
+  if (!std::regex_search(text, m, std::regex(R"(YADE_RESULT (\d+) ([0-9.eE+-]+) (\d+) (\d+))"))) {
+    std::fprintf(stderr, "dem-bench: no YADE_RESULT in %s\n", log.c_str());
+    return std::nullopt;
+  }
+  return OtherRun{std::stod(m[2]), std::stoull(m[1]), std::stoull(m[3]), m[4].str() + " contacts"};
+}
+
+std::unique_ptr<ChunkedPeer> ChunkedPeer::yade(const Simulation& sim, const BenchSetup& setup,
+                                               const std::filesystem::path& script, int chunks) {
+  if (!yade_installed()) return nullptr;
+  const auto input = write_yade_input(sim, setup, chunks);
+  std::unique_ptr<ChunkedPeer> y(new ChunkedPeer("YADE 2023.02a", yade_command(setup, script, input),
+                                                 setup.work / "yade-paired.log", "run", "YADE_CHUNK", read_yade_chunk));
+  y->process_.await("YADE_READY");
+  return y;
+}
+
+std::unique_ptr<ChunkedPeer> ChunkedPeer::liggghts(const Simulation& sim, const BenchSetup& setup, int chunks) {
+  if (!liggghts_installed()) return nullptr;
+  const auto input = write_liggghts_input(sim, setup);
+  // "pre no post no": each chunk goes on from the last without a new set-up, as one long run would.
+  const std::string chunk = "run " + std::to_string(setup.steps / static_cast<std::uint64_t>(chunks)) + " pre no post no";
+  std::unique_ptr<ChunkedPeer> l(new ChunkedPeer("LIGGGHTS 3.8", liggghts_command(setup),
+                                                 setup.work / "liggghts-paired.log", chunk, "Loop time of",
+                                                 read_liggghts_chunk));
+  l->process_.send("include " + input.string());
+  l->process_.send("run " + std::to_string(setup.warmup));
+  l->process_.await("Loop time of");
+  return l;
+}
+
+OtherRun ChunkedPeer::next() {
+  process_.send(chunk_command_);
+  return read_(process_.await(marker_));
+}
+
+std::optional<OtherRun> run_liggghts(const Simulation& sim, const BenchSetup& setup) {
+  if (!liggghts_installed()) return std::nullopt;
+  const auto input = write_liggghts_input(sim, setup), runs = setup.work / "liggghts-runs.in",
+             log = setup.work / "liggghts.log";
+  std::ofstream(runs) << "include " << input.string() << "\nrun " << setup.warmup << "\nrun " << setup.steps << "\n";
+  std::string command;
+  for (const std::string& a : liggghts_command(setup)) command += a + " ";
+  command += "-in " + runs.string() + " > " + log.string() + " 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::fprintf(stderr, "dem-bench: liggghts failed, see %s\n", log.c_str());
     return std::nullopt;
   }
   // The second "Loop time" is the timed run.
   const std::string text = slurp(log);
-  const std::regex loop(R"(Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms)");
   std::optional<OtherRun> last;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), loop); it != std::sregex_iterator(); ++it)
-    last = OtherRun{std::stod((*it)[1]), std::stoull((*it)[3]), std::stoull((*it)[4]), "fix rigid, MPI ranks"};
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), liggghts_loop_line()); it != std::sregex_iterator(); ++it)
+    last = liggghts_loop(*it);
   if (!last || last->steps != setup.steps) {
     std::fprintf(stderr, "dem-bench: no timed run in %s\n", log.c_str());
     return std::nullopt;

@@ -29,18 +29,27 @@ struct BenchSetup {
 std::optional<OtherRun> run_yade(const Simulation& packing, const BenchSetup& setup,
                                  const std::filesystem::path& script);
 
-// YADE on the same input, kept running and timed a chunk of steps / chunks steps at a time, each
+// A peer kept running on the same packing and timed a chunk of steps / chunks steps at a time, each
 // when next() asks for it: dem-bench --paired runs ours between the chunks.
-class YadeChunks {
+class ChunkedPeer {
  public:
-  // nullptr (with the reason on stderr) if YADE is not installed; throws if it fails to start.
-  static std::unique_ptr<YadeChunks> start(const Simulation& packing, const BenchSetup& setup,
+  // nullptr (with the reason on stderr) if the peer is not installed; throws if it fails to start.
+  static std::unique_ptr<ChunkedPeer> yade(const Simulation& packing, const BenchSetup& setup,
                                            const std::filesystem::path& script, int chunks);
+  static std::unique_ptr<ChunkedPeer> liggghts(const Simulation& packing, const BenchSetup& setup, int chunks);
+  const std::string& name() const { return name_; }
   OtherRun next();
 
  private:
-  explicit YadeChunks(const std::vector<std::string>& argv, const std::filesystem::path& log) : process_(argv, log) {}
+  using Reader = OtherRun (*)(const std::string& line);
+  ChunkedPeer(std::string name, const std::vector<std::string>& argv, const std::filesystem::path& log,
+              std::string chunk_command, std::string marker, Reader read)
+      : name_(std::move(name)), process_(argv, log), chunk_command_(std::move(chunk_command)),
+        marker_(std::move(marker)), read_(read) {}
+  std::string name_;
   PeerProcess process_;
+  std::string chunk_command_, marker_;  // what asks for a chunk, and how its answer's line starts
+  Reader read_;
 };
 
 // Runs LIGGGHTS 3.8 under `mpirun -np <threads>` with the clumps as rigid bodies (fix rigid over

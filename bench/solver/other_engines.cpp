@@ -186,6 +186,7 @@ std::unique_ptr<ChunkedPeer> ChunkedPeer::yade(const Simulation& sim, const Benc
   std::unique_ptr<ChunkedPeer> y(new ChunkedPeer("YADE 2023.02a", yade_command(setup, script, input),
                                                  setup.work / "yade-paired.log", "run", "YADE_CHUNK", read_yade_chunk));
   y->process_.await("YADE_READY");
+  y->process_.pause();
   return y;
 }
 
@@ -200,12 +201,16 @@ std::unique_ptr<ChunkedPeer> ChunkedPeer::liggghts(const Simulation& sim, const 
   l->process_.send("include " + input.string());
   l->process_.send("run " + std::to_string(setup.warmup));
   l->process_.await("Loop time of");
+  l->process_.pause();
   return l;
 }
 
 OtherRun ChunkedPeer::next() {
+  process_.resume();
   process_.send(chunk_command_);
-  return read_(process_.await(marker_));
+  const OtherRun r = read_(process_.await(marker_));
+  process_.pause();
+  return r;
 }
 
 std::optional<OtherRun> run_liggghts(const Simulation& sim, const BenchSetup& setup) {

@@ -7,6 +7,9 @@
 
 #include <csignal>
 #include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 extern char** environ;
@@ -15,6 +18,27 @@ namespace ballast::dem::bench {
 namespace {
 
 std::runtime_error system_error(const std::string& what) { return std::runtime_error(what + ": " + std::strerror(errno)); }
+
+// root and every process below it, from the parent ids in /proc/<pid>/stat.
+std::vector<pid_t> process_tree(pid_t root) {
+  std::multimap<pid_t, pid_t> children;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto end_of_name = stat.rfind(')');  // the command's name may hold spaces and brackets
+    if (end_of_name == std::string::npos) continue;
+    std::istringstream fields(stat.substr(end_of_name + 1));
+    char state = 0;
+    pid_t parent = 0;
+    if (fields >> state >> parent) children.emplace(parent, static_cast<pid_t>(std::stol(name)));
+  }
+  std::vector<pid_t> tree{root};
+  for (std::size_t k = 0; k < tree.size(); ++k)
+    for (auto [it, end] = children.equal_range(tree[k]); it != end; ++it) tree.push_back(it->second);
+  return tree;
+}
 
 }  // namespace
 
@@ -51,6 +75,7 @@ PeerProcess::PeerProcess(const std::vector<std::string>& argv, const std::filesy
 }
 
 PeerProcess::~PeerProcess() {
+  resume();
   std::fclose(to_child_);
   char line[4096];
   while (std::fgets(line, sizeof line, from_child_)) std::fputs(line, log_);
@@ -58,6 +83,14 @@ PeerProcess::~PeerProcess() {
   std::fclose(log_);
   int status = 0;
   waitpid(pid_, &status, 0);
+}
+
+void PeerProcess::pause() {
+  for (pid_t p : process_tree(pid_)) kill(p, SIGSTOP);
+}
+
+void PeerProcess::resume() {
+  for (pid_t p : process_tree(pid_)) kill(p, SIGCONT);
 }
 
 void PeerProcess::send(const std::string& line) {

@@ -20,6 +20,11 @@ class PeerProcess {
   PeerProcess(const PeerProcess&) = delete;
   PeerProcess& operator=(const PeerProcess&) = delete;
 
+  // Stops the process and all its descendants (SIGSTOP), and lets them go on (SIGCONT). An idle
+  // peer must not take a core from ours: an MPI rank waiting for its input line polls at full speed.
+  void pause();
+  void resume();
+
   void send(const std::string& line);
   // The next line of its output that starts with `marker`, without the newline. Throws, naming the
   // log, if the process ends first.

@@ -140,7 +140,8 @@ OtherRun liggghts_loop(const std::smatch& m) {
   return OtherRun{std::stod(m[1]), std::stoull(m[3]), std::stoull(m[4]), "fix rigid, MPI ranks"};
 }
 
-OtherRun read_yade_chunk(const std::string& line) {
+// "YADE_RESULT ..." or "YADE_CHUNK ...": steps, seconds, spheres, contacts.
+OtherRun read_yade_line(const std::string& line) {
   std::istringstream in(line);
   std::string marker;
   OtherRun r;
@@ -170,13 +171,11 @@ std::optional<OtherRun> run_yade(const Simulation& sim, const BenchSetup& setup,
     std::fprintf(stderr, "dem-bench: yade failed, see %s\n", log.c_str());
     return std::nullopt;
   }
-  std::smatch m;
-  const std::string text = slurp(log);
-  if (!std::regex_search(text, m, std::regex(R"(YADE_RESULT (\d+) ([0-9.eE+-]+) (\d+) (\d+))"))) {
-    std::fprintf(stderr, "dem-bench: no YADE_RESULT in %s\n", log.c_str());
-    return std::nullopt;
-  }
-  return OtherRun{std::stod(m[2]), std::stoull(m[1]), std::stoull(m[3]), m[4].str() + " contacts"};
+  std::istringstream text(slurp(log));
+  for (std::string line; std::getline(text, line);)
+    if (line.rfind("YADE_RESULT ", 0) == 0) return read_yade_line(line);
+  std::fprintf(stderr, "dem-bench: no YADE_RESULT in %s\n", log.c_str());
+  return std::nullopt;
 }
 
 std::unique_ptr<ChunkedPeer> ChunkedPeer::yade(const Simulation& sim, const BenchSetup& setup,
@@ -184,7 +183,7 @@ std::unique_ptr<ChunkedPeer> ChunkedPeer::yade(const Simulation& sim, const Benc
   if (!yade_installed()) return nullptr;
   const auto input = write_yade_input(sim, setup, chunks);
   std::unique_ptr<ChunkedPeer> y(new ChunkedPeer("YADE 2023.02a", yade_command(setup, script, input),
-                                                 setup.work / "yade-paired.log", "run", "YADE_CHUNK", read_yade_chunk));
+                                                 setup.work / "yade-paired.log", "run", "YADE_CHUNK", read_yade_line));
   y->process_.await("YADE_READY");
   y->process_.pause();
   return y;

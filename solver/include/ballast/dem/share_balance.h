@@ -2,10 +2,10 @@
 // Where the threads of a team split one loop of every step, moved after each run of the loop
 // towards equal times per thread. A split fixed in advance (equal counts, or equal estimated cost)
 // left one thread of two waiting for the other 8-10 % of the contact pass and of the integrator,
-// and half of the wall pass, on dem-bench's packing (timed per thread, 2026-12-24): the work per item varies in ways no estimate knows (which
-// pairs touch now, which clumps have wall contacts, what else the core is running). Results never
-// depend on the split: every item's work and every sum's order are fixed by the lists. Only the
-// waiting does, so a split may follow the clock.
+// and half of the wall pass, on dem-bench's packing (timed per thread, 2026-12-24): the work per
+// item varies in ways no estimate knows (which pairs touch now, which clumps have wall contacts,
+// what else the core is running). Results never depend on the split: every item's work and every
+// sum's order are fixed by the lists. Only the waiting does, so a split may follow the clock.
 #include <array>
 #include <cstddef>
 
